@@ -621,9 +621,93 @@ fn control_compare_writes_the_table_and_plots() {
     assert!(std::fs::read(dir.path().join("psd_cab_accel_iso.png"))
         .unwrap()
         .starts_with(b"\x89PNG"));
-    let o = truckdyn(&["control", "compare", "--model", "half"]);
+    assert!(std::fs::read(dir.path().join("damper_force_velocity.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG"));
+    let o = truckdyn(&["control", "compare", "--model", "full"]);
     assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("unknown ride model `full`"));
     let o = truckdyn(&["control", "compare", "--controllers", "bogus"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("unknown controller `bogus`"));
+    let o = truckdyn(&["control", "compare", "--sample-hz", "0"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("sample rate"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn control_compare_runs_the_half_truck_and_the_roll_model_over_bumps() {
+    // A double-sided bump on the half truck and a single-sided one on the roll plane: each
+    // controller row is finite, and the single-sided bump on the pitch-plane model says it
+    // takes the symmetric half.
+    for (model, road) in [
+        ("half", "bump-double"),
+        ("roll-ifs", "bump-single"),
+        ("half", "bump-single"),
+    ] {
+        let o = truckdyn(&[
+            "control",
+            "compare",
+            "--model",
+            model,
+            "--road",
+            road,
+            "--duration-s",
+            "4",
+            "--controllers",
+            "passive,skyhook,lq",
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{model} {road}: {}",
+            text(&o.stderr)
+        );
+        let out = text(&o.stdout);
+        assert_eq!(out.lines().count(), 4, "{out}");
+        for line in out.lines().skip(1) {
+            let cab: f64 = line.split(',').nth(1).unwrap().parse().unwrap();
+            assert!(cab.is_finite() && cab > 0.0, "{line}");
+        }
+        if model == "half" && road == "bump-single" {
+            assert!(text(&o.stderr).contains("symmetric part"));
+        }
+    }
+}
+
+#[test]
+fn control_freq_writes_the_damping_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = truckdyn(&[
+        "control",
+        "freq",
+        "--model",
+        "half",
+        "--damping-n-s-m",
+        "5000,20000",
+        "--points",
+        "50",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.starts_with("damping_n_s_m,freq_hz,cab_accel_gain_m_s2_per_m,tyre_force_gain_n_per_m,susp_defl_gain_m_per_m\n"));
+    assert_eq!(out.lines().count(), 101);
+    assert!(std::fs::read(dir.path().join("freq_response.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG"));
+    let o = truckdyn(&["control", "freq", "--model", "half", "--roll-input"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = truckdyn(&["control", "freq", "--damping-n-s-m=-3"]);
+    assert!(
+        text(&o.stderr).contains("non-negative"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert_eq!(o.status.code(), Some(2));
 }

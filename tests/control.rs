@@ -1,54 +1,198 @@
-//! Semi-active control on the quarter truck against the thesis's qualitative results: on a
-//! random class-C road at 80 km/h, skyhook lowers the ISO-weighted body acceleration and the
-//! clipped LQ lowers the body acceleration and the dynamic tyre force at once (the thesis's
-//! headline). Pure continuous groundhook (gain 10 kN s/m, no force when its condition fails)
-//! raises the tyre force here: with only the damper's minimum damping in the off phases the
-//! body mode is under-damped; the thesis's groundhook result is not reproduced and not tuned
-//! for (see docs).
+//! Semi-active control against the thesis's qualitative results (chapter 5, Papers F and G),
+//! on the quarter truck, the 11-DoF half truck and the roll-plane models, over a random class-C
+//! road at 80 km/h; and the half truck's time simulation against its frequency response.
+//!
+//! Where our models disagree with the thesis, the test states it and does not tune for it:
+//! pure continuous groundhook (gain 10 kN s/m, no force when its condition fails) raises the
+//! front tyre force here, because only the damper's minimum damping acts in its off phases and
+//! the body mode is then under-damped (see docs/control.md).
 
-use truckdyn::control::compare::{compare, table, TRUCK_DAMPER};
-use truckdyn::road::{RandomRoad, RoadClass};
+use truckdyn::analysis::psd::Welch;
+use truckdyn::control::compare::{compare, table, Config, Row, TRUCK_DAMPER};
+use truckdyn::control::passivity::Passivity;
+use truckdyn::control::plants::RideModel;
+use truckdyn::control::simulate::{discretise, simulate};
+use truckdyn::control::Passive;
+use truckdyn::road::{Profile, RandomRoad, RoadClass};
+
+fn names(list: &[&str]) -> Vec<String> {
+    list.iter().map(|s| s.to_string()).collect()
+}
+
+fn run(model: &str, duration: f64, controllers: &[&str]) -> Vec<Row> {
+    let m = RideModel::by_name(model).unwrap();
+    let speed = 80.0 / 3.6;
+    let road = RandomRoad::class(RoadClass::C)
+        .generate(
+            speed * duration + 30.0,
+            0.05,
+            1,
+            m.tracks(),
+            m.track_width_m,
+            &[],
+        )
+        .unwrap();
+    let rows = compare(
+        &m,
+        &road,
+        speed,
+        duration,
+        1.0,
+        2.0,
+        &names(controllers),
+        &Config::default(),
+    )
+    .unwrap();
+    eprintln!("{model}:\n{}", table(&rows));
+    rows
+}
+
+fn get<'a>(rows: &'a [Row], n: &str) -> &'a Row {
+    rows.iter().find(|r| r.controller == n).unwrap()
+}
+
+/// Mean-square of a signal between `f0` and `f1` Hz from its Welch spectrum (1 kHz samples).
+fn band_ms(x: &[f64], f0: f64, f1: f64) -> f64 {
+    let s = Welch::new(4096).estimate(x, 1000.0).unwrap();
+    let df = s.freq[1] - s.freq[0];
+    s.freq
+        .iter()
+        .zip(&s.psd)
+        .filter(|(f, _)| **f >= f0 && **f <= f1)
+        .map(|(_, p)| p * df)
+        .sum()
+}
 
 #[test]
-fn semi_active_beats_passive_where_the_thesis_says() {
-    let speed = 80.0 / 3.6;
-    let duration = 20.0;
-    let road = RandomRoad::class(RoadClass::C)
-        .generate(speed * duration + 10.0, 0.05, 1, 1, 0.0, &[])
-        .unwrap();
-    let names: Vec<String> = ["passive", "skyhook", "groundhook", "hybrid", "lq", "mpc"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    let rows = compare(&road, speed, duration, &names).unwrap();
-    eprintln!("{}", table(&rows));
-    let get = |n: &str| rows.iter().find(|r| r.controller == n).unwrap();
-    let (p, sky, ground, lq) = (get("passive"), get("skyhook"), get("groundhook"), get("lq"));
-    assert!(
-        sky.cab_iso_rms < p.cab_iso_rms,
-        "skyhook {} vs passive {}",
-        sky.cab_iso_rms,
-        p.cab_iso_rms
+fn quarter_truck_semi_active_beats_passive_where_the_thesis_says() {
+    let rows = run(
+        "quarter",
+        20.0,
+        &["passive", "skyhook", "groundhook", "hybrid", "lq", "mpc"],
     );
-    assert!(
-        lq.cab_iso_rms < p.cab_iso_rms,
-        "lq {} vs passive {}",
-        lq.cab_iso_rms,
-        p.cab_iso_rms
+    let (p, sky, lq, mpc) = (
+        get(&rows, "passive"),
+        get(&rows, "skyhook"),
+        get(&rows, "lq"),
+        get(&rows, "mpc"),
     );
-    assert!(
-        lq.tyre_rms < p.tyre_rms,
-        "lq tyre {} vs passive {}",
-        lq.tyre_rms,
-        p.tyre_rms
+    assert!(sky.cab_iso_rms < p.cab_iso_rms);
+    // The thesis's headline: comfort and road holding improve at once.
+    assert!(lq.cab_iso_rms < p.cab_iso_rms && lq.tyre_rms < p.tyre_rms);
+    assert!(mpc.cab_iso_rms < p.cab_iso_rms);
+    assert_eq!(mpc.fallbacks, 0);
+    assert!(get(&rows, "groundhook").tyre_rms > 0.0);
+    assert!(TRUCK_DAMPER.contains(0.0, 0.0));
+}
+
+#[test]
+fn half_truck_mpc_and_skyhook_improve_comfort_on_a_class_c_road() {
+    // Issue 7's expectations on the 11-DoF half truck, class C, 80 km/h:
+    // MPC lowers the ISO-weighted cab acceleration RMS without raising the front tyre-force RMS;
+    // continuous skyhook lowers the cab acceleration below wheel hop (0.5–8 Hz band).
+    let rows = run("half", 20.0, &["passive", "skyhook", "groundhook", "mpc"]);
+    let (p, sky, mpc) = (
+        get(&rows, "passive"),
+        get(&rows, "skyhook"),
+        get(&rows, "mpc"),
     );
-    assert!(ground.tyre_rms > 0.0);
-    let mpc = get("mpc");
     assert!(
         mpc.cab_iso_rms < p.cab_iso_rms,
         "mpc {} vs passive {}",
         mpc.cab_iso_rms,
         p.cab_iso_rms
     );
-    assert!(TRUCK_DAMPER.contains(0.0, 0.0));
+    assert!(
+        mpc.tyre_rms <= p.tyre_rms,
+        "mpc tyre {} vs passive {}",
+        mpc.tyre_rms,
+        p.tyre_rms
+    );
+    assert_eq!(mpc.fallbacks, 0, "every QP solved");
+    let (sky_lo, p_lo) = (
+        band_ms(&sky.signals.0, 0.5, 8.0),
+        band_ms(&p.signals.0, 0.5, 8.0),
+    );
+    assert!(
+        sky_lo < 0.8 * p_lo,
+        "skyhook below wheel hop {sky_lo} vs {p_lo}"
+    );
+    // The realised forces stay inside the passivity set.
+    for (v, u) in mpc.damper.0.iter().zip(&mpc.damper.1).step_by(97) {
+        assert!(TRUCK_DAMPER.margin(*u, *v) >= -1e-9, "u {u} at v {v}");
+    }
+}
+
+#[test]
+fn roll_plane_models_clipped_lq_lowers_the_tyre_force() {
+    // Rigid axle and IFS: the clipped LQ lowers the front tyre-force RMS, skyhook the cab
+    // (driver-side chassis) acceleration.
+    for model in ["roll", "roll-ifs"] {
+        let rows = run(model, 15.0, &["passive", "skyhook", "lq"]);
+        let (p, sky, lq) = (
+            get(&rows, "passive"),
+            get(&rows, "skyhook"),
+            get(&rows, "lq"),
+        );
+        assert!(
+            lq.tyre_rms < p.tyre_rms,
+            "{model}: {} vs {}",
+            lq.tyre_rms,
+            p.tyre_rms
+        );
+        assert!(sky.cab_iso_rms < p.cab_iso_rms, "{model}");
+    }
+}
+
+#[test]
+fn half_truck_time_simulation_matches_its_frequency_response_with_wheelbase_delays() {
+    // A sinusoidal road (2 Hz at 80 km/h) under all three axles, each delayed by its distance
+    // behind the front axle: after the transient the simulated amplitude of every output
+    // equals |H(jω)| z0 of the frequency response (a different method: complex linear algebra
+    // with the delays e^{−jωτ}). The wide passivity set keeps the passive damper linear.
+    let m = RideModel::by_name("half").unwrap();
+    let speed = 80.0 / 3.6;
+    let (f, z0) = (2.0, 0.004);
+    let dt = 1e-3;
+    let x: Vec<f64> = (0..12_000).map(|i| -30.0 + i as f64 * 0.01 * 7.0).collect();
+    let z: Vec<f64> = x
+        .iter()
+        .map(|x| z0 * (std::f64::consts::TAU * f * x / speed).sin())
+        .collect();
+    let road = Profile { x, tracks: vec![z] };
+    let c = 15e3;
+    let wide = Passivity {
+        u_max: 1e9,
+        v_width: 1e9,
+        v_max: 1e9,
+        p_t: 1.0,
+    };
+    let d = discretise(&m.ss, dt);
+    let inputs = truckdyn::control::compare::road_inputs(&m, &road, speed, dt, 1.0);
+    let steps = 30_000;
+    let run = simulate(
+        &m.ss,
+        &d,
+        &m.dampers,
+        &wide,
+        &mut Passive { c },
+        1,
+        steps,
+        &inputs,
+    )
+    .unwrap();
+    let h = m
+        .frequency_response(&m.with_passive(c), f, speed, false)
+        .unwrap();
+    for (i, name) in m.ss.outputs.iter().enumerate() {
+        let tail = &run.y[i][20_000..];
+        let amp = 0.5
+            * (tail.iter().cloned().fold(f64::MIN, f64::max)
+                - tail.iter().cloned().fold(f64::MAX, f64::min));
+        let want = h[i].norm() * z0;
+        assert!(
+            (amp / want - 1.0).abs() < 5e-3,
+            "{name}: simulated {amp} vs frequency response {want}"
+        );
+    }
 }

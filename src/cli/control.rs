@@ -1,127 +1,410 @@
-//! `truckdyn control compare`: passive vs semi-active dampers on a random road.
+//! `truckdyn control ...`: passive vs semi-active dampers, and frequency responses.
 
 use crate::analysis::psd::Welch;
-use crate::control::compare::{compare, table};
+use crate::control::compare::{compare, table, Config, Row, PASSIVE_C, TRUCK_DAMPER};
+use crate::control::frequency::{self, log_space};
+use crate::control::plants::RideModel;
 use crate::error::{Error, Result};
 use crate::plot::{self, Panel, Series};
-use crate::road::{RandomRoad, RoadClass};
+use crate::road::iso8608::flat_with_events;
+use crate::road::{Event, RandomRoad, RoadClass, Side};
 use clap::{Args, Subcommand};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// `truckdyn control ...`.
 #[derive(Debug, Subcommand)]
 pub enum ControlTool {
-    /// Run each controller on the same ISO 8608 road and compare the ISO-weighted cab
-    /// acceleration (m/s²), dynamic tyre force (N) and suspension deflection (m); CSV with the
-    /// Eq. (12) differences against passive (%).
+    /// Run each controller on the same road (ISO 8608 random or a bump) and compare the
+    /// ISO-weighted cab acceleration (m/s²), dynamic front tyre force (N) and front suspension
+    /// deflection (m); CSV with the Eq. (12) differences against passive (%).
     Compare(CompareArgs),
+    /// Frequency responses over a sweep of the passive front damping: cab acceleration
+    /// ((m/s²)/m), front tyre force (N/m) and front suspension deflection (m/m) per unit road
+    /// height, all axles on the same track with their wheelbase delays.
+    Freq(FreqArgs),
 }
 
 /// `control compare` flags.
 #[derive(Debug, Args)]
 pub struct CompareArgs {
-    /// Ride model: quarter (front corner). The half-truck and roll-plane models are planned.
+    /// Ride model: quarter (front corner, 2 DoF), half (tractor-semitrailer in the pitch plane,
+    /// 11 DoF), roll (front axle roll plane, rigid axle, 4 DoF) or roll-ifs (roll plane with
+    /// independent front suspension).
     #[arg(long, default_value = "quarter")]
     pub model: String,
-    /// ISO 8608 road class A–H.
+    /// Road: an ISO 8608 class A–H (random, seeded), or bump-single / bump-double (a cosine
+    /// bump under the left wheels / both wheels on a flat road, reached after 1 s).
     #[arg(long, default_value = "C")]
     pub road: String,
+    /// Bump height, m.
+    #[arg(long, default_value_t = 0.05)]
+    pub bump_height_m: f64,
+    /// Bump length along the road, m.
+    #[arg(long, default_value_t = 0.5)]
+    pub bump_length_m: f64,
     /// Speed, km/h.
     #[arg(long, default_value_t = 80.0)]
     pub speed_kmh: f64,
-    /// Simulated time, s (the first 2 s are not evaluated).
+    /// Simulated time, s (on random roads the first 2 s are not evaluated).
     #[arg(long, default_value_t = 60.0)]
     pub duration_s: f64,
     /// Road seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Controllers: passive, skyhook, groundhook, hybrid, lq (comma-separated).
+    /// Controllers: passive, skyhook, groundhook, hybrid, lq, mpc (comma-separated).
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "passive,skyhook,groundhook,hybrid,lq"
+        default_value = "passive,skyhook,groundhook,hybrid,lq,mpc"
     )]
     pub controllers: Vec<String>,
-    /// Output folder: compare.csv and PSD plots of the weighted cab acceleration and tyre force.
+    /// Controller sample rate, Hz (the plant is simulated at it or an integer multiple ≥ 1 kHz).
+    #[arg(long, default_value_t = 1000.0)]
+    pub sample_hz: f64,
+    /// MPC prediction horizon, samples.
+    #[arg(long, default_value_t = 20)]
+    pub horizon: usize,
+    /// LQ/MPC weights: the cab acceleration (m/s²) that costs as much as the tyre-force and
+    /// deflection scales.
+    #[arg(long, default_value_t = 1.0)]
+    pub accel_scale_m_s2: f64,
+    /// LQ/MPC weights: tyre force scale, N.
+    #[arg(long, default_value_t = 5e3)]
+    pub tyre_force_scale_n: f64,
+    /// LQ/MPC weights: suspension deflection scale, m.
+    #[arg(long, default_value_t = 0.05)]
+    pub defl_scale_m: f64,
+    /// LQ/MPC weight of the damper force, relative to (u_max = 20 kN)⁻².
+    #[arg(long, default_value_t = 0.1)]
+    pub force_weight: f64,
+    /// Passive reference damping per damper (also the clipped LQ's design point), N s/m.
+    #[arg(long, default_value_t = PASSIVE_C)]
+    pub passive_damping_n_s_m: f64,
+    /// Output folder: compare.csv, PSD plots of the weighted cab acceleration and front tyre
+    /// force, and the damper force–velocity scatter with the passivity boundary.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `control freq` flags.
+#[derive(Debug, Args)]
+pub struct FreqArgs {
+    /// Ride model: quarter, half, roll or roll-ifs.
+    #[arg(long, default_value = "half")]
+    pub model: String,
+    /// Passive damping values per front damper, N s/m (comma-separated).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "5000,10000,15000,20000,30000"
+    )]
+    pub damping_n_s_m: Vec<f64>,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.5)]
+    pub f_min_hz: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 30.0)]
+    pub f_max_hz: f64,
+    /// Number of frequencies (log spaced).
+    #[arg(long, default_value_t = 200)]
+    pub points: usize,
+    /// Speed, km/h (sets the wheelbase delays of the half truck).
+    #[arg(long, default_value_t = 80.0)]
+    pub speed_kmh: f64,
+    /// Roll-plane models: drive the two tracks in opposite phase (pure roll input) instead of
+    /// in phase.
+    #[arg(long)]
+    pub roll_input: bool,
+    /// Output folder: freq.csv and freq_response.png.
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
 
 pub(super) fn run(t: &ControlTool) -> Result<()> {
-    let ControlTool::Compare(a) = t;
-    if a.model != "quarter" {
+    match t {
+        ControlTool::Compare(a) => run_compare(a),
+        ControlTool::Freq(a) => run_freq(a),
+    }
+}
+
+fn model(name: &str) -> Result<RideModel> {
+    RideModel::by_name(name).map_err(|e| Error::Input(format!("--model: {e}")))
+}
+
+fn out_dir(dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })
+}
+
+fn run_compare(a: &CompareArgs) -> Result<()> {
+    let model = model(&a.model)?;
+    if !(a.speed_kmh > 0.0 && a.speed_kmh <= 200.0 && a.duration_s > 2.5 && a.duration_s <= 3600.0)
+    {
         return Err(Error::Input(format!(
-            "--model {}: only `quarter` is available in this version (half and roll are planned)",
-            a.model
+            "--speed-kmh = {} must be in (0, 200] and --duration-s = {} in (2.5, 3600]",
+            a.speed_kmh, a.duration_s
         )));
     }
-    let class: RoadClass = a.road.parse().map_err(Error::Input)?;
-    if !(a.speed_kmh > 0.0
-        && a.speed_kmh.is_finite()
-        && a.duration_s > 2.5
-        && a.duration_s <= 3600.0)
-    {
-        return Err(Error::Input(
-            "--speed-kmh must be positive and --duration-s in (2.5, 3600]".into(),
-        ));
-    }
+    let cfg = Config {
+        sample_hz: a.sample_hz,
+        horizon: a.horizon,
+        accel_scale: a.accel_scale_m_s2,
+        tyre_force_scale: a.tyre_force_scale_n,
+        defl_scale: a.defl_scale_m,
+        force_weight: a.force_weight,
+        passive_c: a.passive_damping_n_s_m,
+        damper: TRUCK_DAMPER,
+    };
+    cfg.check()
+        .map_err(|e| Error::Input(format!("control compare: {e}")))?;
     let v = a.speed_kmh / 3.6;
-    let road = RandomRoad::class(class)
-        .generate(v * a.duration_s + 10.0, 0.05, a.seed, 1, 0.0, &[])
-        .map_err(Error::Input)?;
-    let rows = compare(&road, v, a.duration_s, &a.controllers).map_err(Error::Input)?;
+    let length =
+        v * a.duration_s + model.road.iter().map(|r| r.offset_m).fold(0.0, f64::max) + 10.0;
+    let tracks = model.tracks();
+    let (road, scale, skip) = match a.road.as_str() {
+        "bump-single" | "bump-double" => {
+            let single = a.road == "bump-single";
+            let bump = Event::Bump {
+                x_m: v * 1.0,
+                length_m: a.bump_length_m,
+                height_m: a.bump_height_m,
+                side: if single { Side::Left } else { Side::Both },
+            };
+            bump.check()
+                .map_err(|e| Error::Input(format!("--road {}: {e}", a.road)))?;
+            let road = flat_with_events(length, 0.01, tracks, &[bump]).map_err(Error::Input)?;
+            // A pitch-plane model carries the symmetric half of a one-sided bump.
+            let scale = if single && tracks == 1 && model.name != "quarter" {
+                eprintln!(
+                    "note: the {} model is symmetric; a single-sided bump enters with its \
+                     symmetric part (half the height)",
+                    model.name
+                );
+                0.5
+            } else {
+                1.0
+            };
+            (road, scale, 0.0)
+        }
+        class => {
+            let class: RoadClass = class
+                .parse()
+                .map_err(|e| Error::Input(format!("--road: {e} (or bump-single, bump-double)")))?;
+            let road = RandomRoad::class(class)
+                .generate(length, 0.05, a.seed, tracks, model.track_width_m, &[])
+                .map_err(Error::Input)?;
+            (road, 1.0, 2.0)
+        }
+    };
+    let rows = compare(
+        &model,
+        &road,
+        v,
+        a.duration_s,
+        scale,
+        skip,
+        &a.controllers,
+        &cfg,
+    )
+    .map_err(Error::Input)?;
+    for r in rows.iter().filter(|r| r.fallbacks > 0) {
+        eprintln!(
+            "warning: {}: {} samples fell back to the passive damping (QP not solved)",
+            r.controller, r.fallbacks
+        );
+    }
     let csv = table(&rows);
     super::emit(&csv, None)?;
     if let Some(dir) = &a.out {
-        std::fs::create_dir_all(dir).map_err(|source| Error::Io {
-            path: dir.clone(),
-            source,
-        })?;
+        out_dir(dir)?;
         super::emit(&csv, Some(&dir.join("compare.csv")))?;
-        let fs = 1000.0;
-        let spectra =
-            |pick: fn(&crate::control::compare::Row) -> &Vec<f64>| -> Result<Vec<Series>> {
-                rows.iter()
-                    .map(|r| {
-                        let s = Welch::new(pick(r).len().min(8192))
-                            .estimate(pick(r), fs)
-                            .map_err(Error::Computation)?;
-                        Ok(Series {
-                            name: r.controller.clone(),
-                            x: s.freq[1..].to_vec(),
-                            y: s.psd[1..].to_vec(),
-                            dashed: false,
-                        })
-                    })
-                    .collect()
-            };
-        for (file, title, unit, pick) in [
-            (
-                "psd_cab_accel_iso.png",
-                "PSD of the Wk-weighted cab acceleration",
-                "(m/s²)²/Hz",
-                (|r: &crate::control::compare::Row| &r.signals.0)
-                    as fn(&crate::control::compare::Row) -> &Vec<f64>,
-            ),
-            (
-                "psd_tyre_force.png",
-                "PSD of the dynamic tyre force",
-                "N²/Hz",
-                |r| &r.signals.1,
-            ),
-        ] {
-            let panel = Panel {
-                title: title.into(),
-                x_label: "frequency [Hz]".into(),
-                y_label: unit.into(),
-                log_x: true,
-                log_y: true,
-                series: spectra(pick)?,
-                ..Default::default()
-            };
-            plot::draw(&dir.join(file), &[panel], 1000, 650)?;
-        }
-        eprintln!("wrote compare.csv and the PSD plots in {}", dir.display());
+        let (dt, _) = cfg.steps();
+        plots(dir, &rows, 1.0 / dt)?;
+        eprintln!(
+            "wrote compare.csv, the PSD plots and damper_force_velocity.png in {}",
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+fn plots(dir: &Path, rows: &[Row], fs: f64) -> Result<()> {
+    let spectra = |pick: fn(&Row) -> &Vec<f64>| -> Result<Vec<Series>> {
+        rows.iter()
+            .filter(|r| pick(r).len() >= 256)
+            .map(|r| {
+                let s = Welch::new(pick(r).len().min(8192))
+                    .estimate(pick(r), fs)
+                    .map_err(Error::Computation)?;
+                Ok(Series {
+                    name: r.controller.clone(),
+                    x: s.freq[1..].to_vec(),
+                    y: s.psd[1..].to_vec(),
+                    dashed: false,
+                })
+            })
+            .collect()
+    };
+    type Pick = fn(&Row) -> &Vec<f64>;
+    let psd: [(&str, &str, &str, Pick); 2] = [
+        (
+            "psd_cab_accel_iso.png",
+            "PSD of the Wk-weighted cab acceleration",
+            "(m/s²)²/Hz",
+            |r| &r.signals.0,
+        ),
+        (
+            "psd_tyre_force.png",
+            "PSD of the dynamic front tyre force",
+            "N²/Hz",
+            |r| &r.signals.1,
+        ),
+    ];
+    for (file, title, unit, pick) in psd {
+        let panel = Panel {
+            title: title.into(),
+            x_label: "frequency [Hz]".into(),
+            y_label: unit.into(),
+            log_x: true,
+            log_y: true,
+            series: spectra(pick)?,
+            ..Default::default()
+        };
+        plot::draw(&dir.join(file), &[panel], 1000, 650)?;
+    }
+    // Figure 33: realised force against damper velocity, with the passivity boundary.
+    let vmax = rows
+        .iter()
+        .flat_map(|r| r.damper.0.iter())
+        .fold(0.1f64, |m, v| m.max(v.abs()))
+        * 1.1;
+    let (mut lo, mut hi) = (Vec::new(), Vec::new());
+    let n = 400;
+    let vs: Vec<f64> = (0..=n)
+        .map(|i| -vmax + 2.0 * vmax * i as f64 / n as f64)
+        .collect();
+    for &v in &vs {
+        let iv = TRUCK_DAMPER.intervals(v);
+        lo.push(iv.iter().map(|i| i.0).fold(f64::NAN, f64::min));
+        hi.push(iv.iter().map(|i| i.1).fold(f64::NAN, f64::max));
+    }
+    let points = rows
+        .iter()
+        .map(|r| {
+            let step = (r.damper.0.len() / 3000).max(1);
+            Series {
+                name: r.controller.clone(),
+                x: r.damper.0.iter().step_by(step).copied().collect(),
+                y: r.damper.1.iter().step_by(step).map(|f| f / 1e3).collect(),
+                dashed: false,
+            }
+        })
+        .collect();
+    let panel = Panel {
+        title: "Front damper: realised force vs velocity (passivity set of Eq. 13)".into(),
+        x_label: "damper velocity [m/s]".into(),
+        y_label: "force [kN]".into(),
+        series: vec![
+            Series {
+                name: "passivity boundary".into(),
+                x: vs.clone(),
+                y: hi.iter().map(|f| f / 1e3).collect(),
+                dashed: true,
+            },
+            Series {
+                name: String::new(),
+                x: vs,
+                y: lo.iter().map(|f| f / 1e3).collect(),
+                dashed: true,
+            },
+        ],
+        points,
+        ..Default::default()
+    };
+    plot::draw(&dir.join("damper_force_velocity.png"), &[panel], 1000, 700)
+}
+
+fn run_freq(a: &FreqArgs) -> Result<()> {
+    let model = model(&a.model)?;
+    if !(a.f_min_hz > 0.0 && a.f_max_hz > a.f_min_hz && a.f_max_hz <= 1000.0) {
+        return Err(Error::Input(format!(
+            "--f-min-hz = {} and --f-max-hz = {} must satisfy 0 < f_min < f_max ≤ 1000",
+            a.f_min_hz, a.f_max_hz
+        )));
+    }
+    if !(2..=100_000).contains(&a.points) {
+        return Err(Error::Input(format!(
+            "--points = {} must be in 2…100000",
+            a.points
+        )));
+    }
+    if !(a.speed_kmh >= 0.0 && a.speed_kmh.is_finite()) {
+        return Err(Error::Input(format!(
+            "--speed-kmh = {} must be non-negative",
+            a.speed_kmh
+        )));
+    }
+    if a.roll_input && model.tracks() < 2 {
+        return Err(Error::Input(format!(
+            "--roll-input needs a two-track model (roll, roll-ifs), not `{}`",
+            model.name
+        )));
+    }
+    let freqs = log_space(a.f_min_hz, a.f_max_hz, a.points);
+    let pts = frequency::sweep(
+        &model,
+        &a.damping_n_s_m,
+        &freqs,
+        a.speed_kmh / 3.6,
+        a.roll_input,
+    )
+    .map_err(|e| Error::Input(format!("--damping-n-s-m: {e}")))?;
+    let csv = frequency::to_csv(&pts);
+    super::emit(&csv, None)?;
+    if let Some(dir) = &a.out {
+        out_dir(dir)?;
+        super::emit(&csv, Some(&dir.join("freq.csv")))?;
+        let series = |g: fn(&frequency::Point) -> f64| -> Vec<Series> {
+            a.damping_n_s_m
+                .iter()
+                .map(|&c| Series {
+                    name: format!("{:.0} kN s/m", c / 1e3),
+                    x: pts
+                        .iter()
+                        .filter(|p| p.damping == c)
+                        .map(|p| p.f_hz)
+                        .collect(),
+                    y: pts.iter().filter(|p| p.damping == c).map(g).collect(),
+                    dashed: false,
+                })
+                .collect()
+        };
+        let panel = |title: &str, unit: &str, g: fn(&frequency::Point) -> f64| Panel {
+            title: format!("{} — {}", model.name, title),
+            x_label: "frequency [Hz]".into(),
+            y_label: unit.into(),
+            log_x: true,
+            log_y: true,
+            series: series(g),
+            ..Default::default()
+        };
+        plot::draw(
+            &dir.join("freq_response.png"),
+            &[
+                panel("cab acceleration per road height", "(m/s²)/m", |p| {
+                    p.cab_accel
+                }),
+                panel("front tyre force per road height", "N/m", |p| p.tyre_force),
+                panel("front suspension deflection per road height", "m/m", |p| {
+                    p.defl
+                }),
+            ],
+            1000,
+            1400,
+        )?;
+        eprintln!("wrote freq.csv and freq_response.png in {}", dir.display());
     }
     Ok(())
 }

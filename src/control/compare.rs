@@ -1,17 +1,19 @@
-//! Passive vs semi-active comparison on a random road (the thesis's chapter 5 headline):
-//! ISO-weighted cab acceleration, dynamic tyre force and suspension deflection per controller,
-//! with the Eq. (12) differences against passive. Quarter-truck model so far.
+//! Passive vs semi-active comparison (the thesis's chapter 5 headline): every controller drives
+//! the same ride model over the same road; ISO-weighted cab acceleration, dynamic front tyre
+//! force and front suspension deflection per controller, with the Eq. (12) differences against
+//! passive.
 
 use super::lqr::{self, ClippedLq};
+use super::mpc::{Mpc, MpcConfig};
 use super::passivity::Passivity;
-use super::plants::QuarterTruck;
-use super::simulate::{discretise, simulate, DamperMap, Run};
+use super::plants::RideModel;
+use super::simulate::{discretise, simulate, Discrete, Run};
 use super::skyhook::{Hybrid, Mode};
-use super::{Controller, Passive};
+use super::{Controller, Measurements, Passive};
 use crate::analysis::metrics::{percentage_difference, rms};
 use crate::analysis::weighting::Weighting;
 use crate::road::Profile;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// The truck damper's passivity set: Eq. (13) with the shape of the thesis's Figure 30
 /// (v_width / v_max = 29.9 / 30) scaled to u_max = 20 kN and v_max = 2 m/s, which admits
@@ -23,77 +25,183 @@ pub const TRUCK_DAMPER: Passivity = Passivity {
     p_t: 0.0,
 };
 
-/// Passive reference damping, N s/m.
+/// Passive reference damping per damper, N s/m.
 pub const PASSIVE_C: f64 = 15e3;
 
 /// Controller names `compare` knows.
 pub const CONTROLLERS: &[&str] = &["passive", "skyhook", "groundhook", "hybrid", "lq", "mpc"];
+
+/// Controller settings shared by the model-based controllers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config {
+    /// Controller sample rate, Hz (the plant is simulated at the same rate or an integer
+    /// multiple of it, at least 1 kHz).
+    pub sample_hz: f64,
+    /// MPC horizon, samples.
+    pub horizon: usize,
+    /// Acceleration that costs as much as `tyre_force_scale` and `defl_scale`, m/s².
+    pub accel_scale: f64,
+    /// Tyre force scale, N.
+    pub tyre_force_scale: f64,
+    /// Deflection scale, m.
+    pub defl_scale: f64,
+    /// Weight of the damper force relative to (u_max)⁻².
+    pub force_weight: f64,
+    /// Passive damping (the reference and the LQ's design point), N s/m.
+    pub passive_c: f64,
+    /// The damper.
+    pub damper: Passivity,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            sample_hz: 1000.0,
+            horizon: 20,
+            accel_scale: 1.0,
+            tyre_force_scale: 5e3,
+            defl_scale: 0.05,
+            force_weight: 0.1,
+            passive_c: PASSIVE_C,
+            damper: TRUCK_DAMPER,
+        }
+    }
+}
+
+impl Config {
+    /// Checks the values.
+    pub fn check(&self) -> Result<(), String> {
+        let pos = [
+            ("sample rate (Hz)", self.sample_hz),
+            ("acceleration scale (m/s²)", self.accel_scale),
+            ("tyre force scale (N)", self.tyre_force_scale),
+            ("deflection scale (m)", self.defl_scale),
+            ("force weight", self.force_weight),
+            ("passive damping (N s/m)", self.passive_c),
+        ];
+        for (what, v) in pos {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("{what} = {v} must be positive"));
+            }
+        }
+        if !(10.0..=20_000.0).contains(&self.sample_hz) {
+            return Err(format!(
+                "sample rate = {} Hz must be in [10, 20000]",
+                self.sample_hz
+            ));
+        }
+        if !(1..=200).contains(&self.horizon) {
+            return Err(format!("horizon = {} must be 1…200 samples", self.horizon));
+        }
+        Ok(())
+    }
+
+    /// Simulation step (s) and the number of steps per controller sample.
+    pub fn steps(&self) -> (f64, usize) {
+        let period = 1.0 / self.sample_hz;
+        let every = (period / 1e-3 - 1e-9).ceil().max(1.0) as usize;
+        (period / every as f64, every)
+    }
+
+    /// The outputs the controllers weigh (cab acceleration, front tyre forces, front
+    /// deflections) and their weights.
+    fn design(&self, model: &RideModel) -> (Vec<usize>, Vec<f64>) {
+        let mut rows = vec![model.cab_accel];
+        let mut w = vec![self.accel_scale.powi(-2)];
+        for &i in &model.tyre_front {
+            rows.push(i);
+            w.push(self.tyre_force_scale.powi(-2));
+        }
+        for &i in &model.defl_front {
+            rows.push(i);
+            w.push(self.defl_scale.powi(-2));
+        }
+        (rows, w)
+    }
+}
+
+fn select_rows(m: &DMatrix<f64>, rows: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), m.ncols(), |i, j| m[(rows[i], j)])
+}
 
 /// A row of the comparison.
 #[derive(Debug, Clone)]
 pub struct Row {
     /// Controller name.
     pub controller: String,
-    /// RMS of the Wk-weighted sprung ("cab") vertical acceleration, m/s².
+    /// RMS of the Wk-weighted cab vertical acceleration, m/s².
     pub cab_iso_rms: f64,
     /// Peak of it, m/s².
     pub cab_iso_max: f64,
-    /// RMS of the dynamic tyre force, N.
+    /// RMS of the dynamic front tyre force (mean over the front wheels), N.
     pub tyre_rms: f64,
-    /// RMS suspension deflection, m.
+    /// RMS front suspension deflection (mean over the front dampers), m.
     pub defl_rms: f64,
-    /// Peak suspension deflection, m.
+    /// Peak front suspension deflection, m.
     pub defl_max: f64,
-    /// The weighted acceleration and tyre force signals (for spectra).
+    /// Samples where the MPC's QP failed and the passive fallback acted.
+    pub fallbacks: usize,
+    /// The weighted cab acceleration and the first front tyre force (for spectra).
     pub signals: (Vec<f64>, Vec<f64>),
+    /// The first damper's velocity (m/s) and realised force (N), for the scatter plot.
+    pub damper: (Vec<f64>, Vec<f64>),
 }
 
-/// Builds a controller by name for the quarter truck (`d`: the simulation's discrete plant, with
-/// the damper force as its input).
+/// Builds a controller by name for `model` (`d`: the plant discretised at the controller's
+/// sample rate).
 pub fn controller(
     name: &str,
-    q: &QuarterTruck,
-    d: &super::simulate::Discrete,
+    model: &RideModel,
+    d: &Discrete,
+    cfg: &Config,
 ) -> Result<Box<dyn Controller>, String> {
+    let (rows, w) = cfg.design(model);
+    let nd = model.dampers.len();
+    let r_weight = cfg.force_weight / cfg.damper.u_max.powi(2);
     Ok(match name {
-        "passive" => Box::new(Passive { c: PASSIVE_C }),
+        "passive" => Box::new(Passive { c: cfg.passive_c }),
         "skyhook" => Box::new(Hybrid::new(25e3, 1.0, Mode::Continuous)),
         "groundhook" => Box::new(Hybrid::new(10e3, 0.0, Mode::Continuous)),
         "hybrid" => Box::new(Hybrid::new(20e3, 0.5, Mode::Continuous)),
         "lq" => {
-            // Designed on the passively damped plant; u = c v12 − K x is the total force.
-            let ss = QuarterTruck {
-                c_s: PASSIVE_C,
-                ..*q
-            }
-            .state_space();
-            // Weights: 1 m/s², 5 kN and 50 mm count alike; the force costs (20 kN)⁻² · 0.1.
-            let qy = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
-                1.0,
-                1.0 / 5e3f64.powi(2),
-                1.0 / 0.05f64.powi(2),
-            ]));
-            let r = DMatrix::from_element(1, 1, 0.1 / 20e3f64.powi(2));
-            let n = DMatrix::zeros(3, 1);
-            let s = lqr::solve_output(&ss.a, &ss.b_u, &ss.c, &ss.d_u, &qy, &r, &n)?;
+            // Designed on the passively damped plant; u = c v − K x is the total force.
+            let ss = model.with_passive(cfg.passive_c);
+            let qy = DMatrix::from_diagonal(&DVector::from_vec(w));
+            let r = DMatrix::identity(nd, nd) * r_weight;
+            let n = DMatrix::zeros(rows.len(), nd);
+            let s = lqr::solve_output(
+                &ss.a,
+                &ss.b_u,
+                &select_rows(&ss.c, &rows),
+                &select_rows(&ss.d_u, &rows),
+                &qy,
+                &r,
+                &n,
+            )?;
             Box::new(LqAroundPassive {
                 inner: ClippedLq {
                     k: s.k,
-                    passivity: TRUCK_DAMPER,
+                    passivity: cfg.damper,
                 },
+                c: cfg.passive_c,
+                x: DVector::zeros(model.ss.a.nrows()),
+                u: DVector::zeros(nd),
             })
         }
         "mpc" => {
-            // Same weights as the LQ; horizon 20 samples of 1 ms.
-            let ss = q.state_space();
-            let cfg = super::mpc::MpcConfig {
-                q_y: vec![1.0, 1.0 / 5e3f64.powi(2), 1.0 / 0.05f64.powi(2)],
-                q_u: 0.1 / 20e3f64.powi(2),
-                horizon: 20,
-                passivity: TRUCK_DAMPER,
-                fallback_c: PASSIVE_C,
+            let mc = MpcConfig {
+                q_y: w,
+                q_u: r_weight,
+                horizon: cfg.horizon,
+                passivity: cfg.damper,
+                fallback_c: cfg.passive_c,
             };
-            Box::new(super::mpc::Mpc::new(d, &ss.c, &ss.d_u, cfg)?)
+            Box::new(Mpc::new(
+                d,
+                &select_rows(&model.ss.c, &rows),
+                &select_rows(&model.ss.d_u, &rows),
+                mc,
+            )?)
         }
         o => {
             return Err(format!(
@@ -104,68 +212,137 @@ pub fn controller(
     })
 }
 
-/// LQ about the passive damper: total desired force c·v12 − K x.
-struct LqAroundPassive {
+/// LQ about the passive damper: total desired force c·v − K x (allocation-free).
+pub struct LqAroundPassive {
     inner: ClippedLq,
+    c: f64,
+    x: DVector<f64>,
+    u: DVector<f64>,
 }
 
 impl Controller for LqAroundPassive {
     fn name(&self) -> &str {
         "lq"
     }
-    fn command(&mut self, m: &super::Measurements) -> Vec<f64> {
-        let x = nalgebra::DVector::from_column_slice(&m.state);
-        let u = -(&self.inner.k * x);
+    fn command(&mut self, m: &Measurements) -> Vec<f64> {
+        self.x.copy_from_slice(&m.state);
+        self.u.gemv(-1.0, &self.inner.k, &self.x, 0.0);
         m.v_body
             .iter()
             .zip(&m.v_wheel)
-            .zip(u.iter())
-            .map(|((b, w), ui)| PASSIVE_C * (b - w) + ui)
+            .zip(self.u.iter())
+            .map(|((b, w), ui)| self.c * (b - w) + ui)
             .collect()
     }
 }
 
-/// Runs every controller on the road (front axle track 0) at `speed` m/s for `duration` s at
-/// a 1 kHz controller and simulation rate.
-pub fn compare(
+/// The road velocity inputs of `model` over step k of length `dt` on `profile` at `speed`
+/// (front axle at x = 0 at t = 0; each input delayed by its offset), the exact mean over the step
+/// of the piecewise-linear profile, times `scale`.
+pub fn road_inputs<'a>(
+    model: &'a RideModel,
+    profile: &'a Profile,
+    speed: f64,
+    dt: f64,
+    scale: f64,
+) -> impl Fn(usize, &mut [f64]) + 'a {
+    move |k, out| {
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        for (o, r) in out.iter_mut().zip(&model.road) {
+            let h0 = profile.under_axle(r.track, t0, speed, r.offset_m);
+            let h1 = profile.under_axle(r.track, t1, speed, r.offset_m);
+            *o = scale * (h1 - h0) / dt;
+        }
+    }
+}
+
+/// Runs one controller (by name) on `model` over the road; `scale` multiplies the road heights.
+/// Returns the run and the controller's fallback count.
+pub fn run_one(
+    model: &RideModel,
     profile: &Profile,
     speed: f64,
     duration: f64,
-    names: &[String],
-) -> Result<Vec<Row>, String> {
-    let dt = 1e-3;
+    scale: f64,
+    name: &str,
+    cfg: &Config,
+) -> Result<(Run, usize), String> {
+    cfg.check()?;
+    let (dt, every) = cfg.steps();
+    let d_ctrl = discretise(&model.ss, dt * every as f64);
+    let mut c = controller(name, model, &d_ctrl, cfg)?;
+    let run = run_with(model, profile, speed, duration, scale, c.as_mut(), cfg)
+        .map_err(|e| format!("{name} on {}: {e}", model.name))?;
+    Ok((run, c.failures()))
+}
+
+/// Runs a built controller on `model` over the road (the plant at the step of `cfg.steps()`).
+pub fn run_with(
+    model: &RideModel,
+    profile: &Profile,
+    speed: f64,
+    duration: f64,
+    scale: f64,
+    controller: &mut dyn Controller,
+    cfg: &Config,
+) -> Result<Run, String> {
+    let (dt, every) = cfg.steps();
     let steps = (duration / dt).round() as usize;
-    let q = QuarterTruck {
-        c_s: 0.0,
-        ..Default::default()
-    };
-    let ss = q.state_space();
-    let d = discretise(&ss, dt);
-    let map = DamperMap {
-        velocities: vec![(1, 3)],
-    };
-    let road = |k: usize| {
-        let (x0, x1) = (speed * k as f64 * dt, speed * (k + 1) as f64 * dt);
-        vec![(profile.height(0, x1) - profile.height(0, x0)) / dt]
-    };
+    let d = discretise(&model.ss, dt);
+    let road = road_inputs(model, profile, speed, dt, scale);
+    simulate(
+        &model.ss,
+        &d,
+        &model.dampers,
+        &cfg.damper,
+        controller,
+        every,
+        steps,
+        &road,
+    )
+}
+
+/// Runs every controller on the road at `speed` m/s for `duration` s. The first `skip` seconds
+/// are not evaluated (start-up of the weighting filter and of the plant).
+#[allow(clippy::too_many_arguments)]
+pub fn compare(
+    model: &RideModel,
+    profile: &Profile,
+    speed: f64,
+    duration: f64,
+    scale: f64,
+    skip: f64,
+    names: &[String],
+    cfg: &Config,
+) -> Result<Vec<Row>, String> {
+    cfg.check()?;
+    let (dt, _) = cfg.steps();
     let wk = Weighting::Wk.digital(1.0 / dt)?;
     let mut rows = Vec::new();
     for name in names {
-        let mut c = controller(name, &q, &d)?;
-        let run: Run = simulate(&ss, &d, &map, &TRUCK_DAMPER, c.as_mut(), steps, &road)?;
-        // Skip the first 2 s (start-up transient of the weighting and of the plant).
-        let skip = (2.0 / dt) as usize;
-        let acc = wk.apply(&run.y[0]);
-        let (acc, tyre, defl) = (&acc[skip..], &run.y[1][skip..], &run.y[2][skip..]);
+        let (run, fallbacks) = run_one(model, profile, speed, duration, scale, name, cfg)?;
+        let skip = ((skip / dt) as usize).min(run.t.len().saturating_sub(1));
+        let acc = wk.apply(&run.y[model.cab_accel]);
+        let acc = &acc[skip..];
         let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mean_rms = |idx: &[usize]| {
+            idx.iter().map(|&i| rms(&run.y[i][skip..])).sum::<f64>() / idx.len().max(1) as f64
+        };
+        let tyre0 = model.tyre_front.first().map(|&i| run.y[i][skip..].to_vec());
         rows.push(Row {
             controller: name.clone(),
             cab_iso_rms: rms(acc),
             cab_iso_max: peak(acc),
-            tyre_rms: rms(tyre),
-            defl_rms: rms(defl),
-            defl_max: peak(defl),
-            signals: (acc.to_vec(), tyre.to_vec()),
+            tyre_rms: mean_rms(&model.tyre_front),
+            defl_rms: mean_rms(&model.defl_front),
+            defl_max: model
+                .defl_front
+                .iter()
+                .map(|&i| peak(&run.y[i][skip..]))
+                .fold(0.0, f64::max),
+            fallbacks,
+            signals: (acc.to_vec(), tyre0.unwrap_or_default()),
+            damper: (run.v[0][skip..].to_vec(), run.u[0][skip..].to_vec()),
         });
     }
     Ok(rows)
@@ -175,19 +352,29 @@ pub fn compare(
 pub fn table(rows: &[Row]) -> String {
     let passive = rows.iter().find(|r| r.controller == "passive");
     let mut s = String::from(
-        "controller,cab_accel_z_iso_rms_m_s2,cab_accel_z_iso_max_m_s2,tyre_force_front_rms_n,susp_defl_front_rms_m,susp_defl_front_max_m,delta_cab_accel_iso_rms_pct,delta_tyre_force_rms_pct\n",
+        "controller,cab_accel_z_iso_rms_m_s2,cab_accel_z_iso_max_m_s2,tyre_force_front_rms_n,susp_defl_front_rms_m,susp_defl_front_max_m,delta_cab_accel_iso_rms_pct,delta_tyre_force_rms_pct,delta_susp_defl_rms_pct,qp_fallbacks\n",
     );
     for r in rows {
-        let (da, dt) = match passive {
+        let (da, dt, dd) = match passive {
             Some(p) => (
                 percentage_difference(r.cab_iso_rms, p.cab_iso_rms),
                 percentage_difference(r.tyre_rms, p.tyre_rms),
+                percentage_difference(r.defl_rms, p.defl_rms),
             ),
-            None => (0.0, 0.0),
+            None => (0.0, 0.0, 0.0),
         };
         s.push_str(&format!(
-            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.3},{:.3}\n",
-            r.controller, r.cab_iso_rms, r.cab_iso_max, r.tyre_rms, r.defl_rms, r.defl_max, da, dt
+            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.3},{:.3},{:.3},{}\n",
+            r.controller,
+            r.cab_iso_rms,
+            r.cab_iso_max,
+            r.tyre_rms,
+            r.defl_rms,
+            r.defl_max,
+            da,
+            dt,
+            dd,
+            r.fallbacks
         ));
     }
     s

@@ -69,7 +69,9 @@ pub fn solve(
         let x = lyapunov(&ak, &w).ok_or("singular Lyapunov equation (closed loop not stable?)")?;
         k = &rinv * (b.transpose() * &x + n.transpose());
         if let Some(p) = &x_prev {
-            if (&x - p).amax() <= 1e-13 * x.amax().max(1e-300) {
+            let change = (&x - p).amax() / x.amax().max(1e-300);
+            // Quadratic convergence: a relative change of 1e-10 leaves rounding (≈1e-12) next.
+            if change <= 1e-10 {
                 return Ok(Lqr {
                     x,
                     k,

@@ -4,6 +4,7 @@
 //! passivity set ([`passivity::Passivity::project`]), so no controller can inject energy.
 
 pub mod compare;
+pub mod frequency;
 pub mod lqr;
 pub mod mpc;
 pub mod passivity;
@@ -32,6 +33,11 @@ pub trait Controller: Send {
     fn name(&self) -> &str;
     /// The desired force of every damper at this sample.
     fn command(&mut self, m: &Measurements) -> Vec<f64>;
+    /// Samples at which the controller could not compute a command and fell back to a safe
+    /// damping (an MPC whose QP failed); 0 for controllers that cannot fail.
+    fn failures(&self) -> usize {
+        0
+    }
 }
 
 /// A passive damper of coefficient `c` (N s/m) at every damper: the reference.

@@ -32,9 +32,12 @@ pub struct MpcConfig {
     pub fallback_c: f64,
 }
 
-/// The MPC controller for one damper.
+/// The MPC controller for one or more dampers.
 pub struct Mpc {
     horizon: usize,
+    u_scale: f64,
+    inputs: usize,
+    b: Vec<f64>,
     g: DMatrix<f64>,
     h_q: DMatrix<f64>,
     solver: DefaultSolver<f64>,
@@ -43,7 +46,7 @@ pub struct Mpc {
     pub fallback_c: f64,
     /// Solves that failed (fell back).
     pub failures: usize,
-    previous: Option<(Vec<f64>, f64)>,
+    previous: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 impl Mpc {
@@ -69,69 +72,80 @@ impl Mpc {
                 q_y.len()
             ));
         }
-        // Stacked prediction: x_k = Φ^k x0 + Σ_{j<k} Φ^{k−1−j} Γ u_j.
+        let nu = d.gamma_u.ncols();
+        // Stacked prediction: x_k = Φ^k x0 + Σ_{j<k} Φ^{k−1−j} Γ u_j, y_k = C x_k + D u_{k−1}.
         let mut g = DMatrix::zeros(n * ny, nx);
-        let mut h = DMatrix::zeros(n * ny, n);
+        let mut h = DMatrix::zeros(n * ny, n * nu);
         let mut phik = DMatrix::<f64>::identity(nx, nx);
-        let mut powers = vec![DMatrix::<f64>::identity(nx, nx)];
+        let mut blocks = vec![c * &d.gamma_u];
         for k in 1..=n {
             phik = &d.phi * &phik;
-            powers.push(phik.clone());
+            if k < n {
+                blocks.push(c * &phik * &d.gamma_u);
+            }
             g.view_mut(((k - 1) * ny, 0), (ny, nx))
                 .copy_from(&(c * &phik));
             for j in 0..k {
-                let blk = c * &powers[k - 1 - j] * &d.gamma_u;
-                let mut col = h.view_mut(((k - 1) * ny, j), (ny, 1));
-                col += blk;
+                let mut blk = h.view_mut(((k - 1) * ny, j * nu), (ny, nu));
+                blk += &blocks[k - 1 - j];
             }
-            let mut col = h.view_mut(((k - 1) * ny, k - 1), (ny, 1));
-            col += d_u;
+            let mut blk = h.view_mut(((k - 1) * ny, (k - 1) * nu), (ny, nu));
+            blk += d_u;
         }
         let qbar = DMatrix::from_diagonal(&DVector::from_iterator(
             n * ny,
             (0..n * ny).map(|i| q_y[i % ny]),
         ));
-        let p = (h.transpose() * &qbar * &h + DMatrix::<f64>::identity(n, n) * q_u) * 2.0;
-        let h_q = h.transpose() * &qbar * 2.0;
+        let nv = n * nu;
+        let p = (h.transpose() * &qbar * &h + DMatrix::<f64>::identity(nv, nv) * q_u) * 2.0;
+        // Scaling for the interior-point method: forces in units of u_max (bounds of order 1)
+        // and the cost divided by P's largest diagonal entry (P of order 1).
+        let u_scale = passivity.u_max;
+        let cost_scale = 1.0 / (p.diagonal().amax() * u_scale * u_scale).max(1e-300);
+        let p = p * (u_scale * u_scale * cost_scale);
+        let h_q = h.transpose() * &qbar * (2.0 * u_scale * cost_scale);
         // Clarabel data: P upper triangle, A = [I; −I], b = [hi; −lo].
         let (mut pi, mut pj, mut pv) = (Vec::new(), Vec::new(), Vec::new());
-        for j in 0..n {
+        for j in 0..nv {
             for i in 0..=j {
                 pi.push(i);
                 pj.push(j);
                 pv.push(p[(i, j)]);
             }
         }
-        let pm = CscMatrix::new_from_triplets(n, n, pi, pj, pv);
+        let pm = CscMatrix::new_from_triplets(nv, nv, pi, pj, pv);
         let (mut ai, mut aj, mut av) = (Vec::new(), Vec::new(), Vec::new());
-        for k in 0..n {
+        for k in 0..nv {
             ai.push(k);
             aj.push(k);
             av.push(1.0);
-            ai.push(n + k);
+            ai.push(nv + k);
             aj.push(k);
             av.push(-1.0);
         }
-        let am = CscMatrix::new_from_triplets(2 * n, n, ai, aj, av);
+        let am = CscMatrix::new_from_triplets(2 * nv, nv, ai, aj, av);
         let settings = DefaultSettings {
             verbose: false,
             ..DefaultSettings::default()
         };
-        let q0 = vec![0.0; n];
-        let b0 = vec![1.0; 2 * n];
+        let q0 = vec![0.0; nv];
+        let b0 = vec![1.0; 2 * nv];
         let solver = DefaultSolver::new(
             &pm,
             &q0,
             &am,
             &b0,
-            &[SupportedConeT::NonnegativeConeT(2 * n)],
+            &[SupportedConeT::NonnegativeConeT(2 * nv)],
             settings,
         )
         .map_err(|e| format!("MPC: Clarabel set-up failed: {e:?}"))?;
         Ok(Mpc {
             horizon: n,
+            inputs: nu,
+            b: vec![0.0; 2 * nv],
             g,
             h_q,
+            u_scale,
             solver,
             passivity,
             fallback_c,
@@ -140,30 +154,47 @@ impl Mpc {
         })
     }
 
-    /// Solves one sample from state `x` with the damper at velocity `v`; `None` if it failed.
-    pub fn solve(&mut self, x: &[f64], v: f64) -> Option<f64> {
-        let n = self.horizon;
+    /// Solves one sample from state `x` with the dampers at velocities `v`; the first sample's
+    /// forces, or `None` if the solve failed.
+    pub fn solve(&mut self, x: &[f64], v: &[f64]) -> Option<Vec<f64>> {
+        let (n, nu) = (self.horizon, self.inputs);
+        let nv = n * nu;
         let x0 = DVector::from_column_slice(x);
         let q = &self.h_q * (&self.g * &x0);
-        let (lo, hi) = self
-            .passivity
-            .intervals(v)
-            .into_iter()
-            .min_by(|a, b| {
-                a.0.abs()
-                    .min(a.1.abs())
-                    .total_cmp(&b.0.abs().min(b.1.abs()))
-            })
-            .unwrap_or((0.0, 0.0));
-        let mut b = vec![hi; n];
-        b.extend(std::iter::repeat_n(-lo, n));
+        for (i, &vi) in v.iter().enumerate().take(nu) {
+            // The passivity interval at the current velocity nearest to zero force.
+            let (lo, hi) = self
+                .passivity
+                .intervals(vi)
+                .into_iter()
+                .min_by(|a, b| {
+                    a.0.abs()
+                        .min(a.1.abs())
+                        .total_cmp(&b.0.abs().min(b.1.abs()))
+                })
+                .unwrap_or((0.0, 0.0));
+            // A degenerate interval (the single point u = 0 at rest) leaves the interior-point
+            // method no interior: open it by ±0.5 N (the damper realises the projection anyway).
+            let (lo, hi) = if hi - lo < 1.0 {
+                (0.5 * (lo + hi) - 0.5, 0.5 * (lo + hi) + 0.5)
+            } else {
+                (lo, hi)
+            };
+            for k in 0..n {
+                self.b[k * nu + i] = hi / self.u_scale;
+                self.b[nv + k * nu + i] = -lo / self.u_scale;
+            }
+        }
         self.solver.update_q(&q.as_slice().to_vec()).ok()?;
-        self.solver.update_b(&b).ok()?;
+        self.solver.update_b(&self.b).ok()?;
         self.solver.solve();
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {
-                let u = self.solver.solution.x[0];
-                u.is_finite().then_some(u)
+                let u: Vec<f64> = self.solver.solution.x[..nu]
+                    .iter()
+                    .map(|u| u * self.u_scale)
+                    .collect();
+                u.iter().all(|u| u.is_finite()).then_some(u)
             }
             _ => None,
         }
@@ -174,19 +205,26 @@ impl Controller for Mpc {
     fn name(&self) -> &str {
         "mpc"
     }
+    fn failures(&self) -> usize {
+        self.failures
+    }
     fn command(&mut self, m: &Measurements) -> Vec<f64> {
-        let v =
-            m.v_body.first().copied().unwrap_or(0.0) - m.v_wheel.first().copied().unwrap_or(0.0);
+        let v: Vec<f64> = m
+            .v_body
+            .iter()
+            .zip(&m.v_wheel)
+            .map(|(b, w)| b - w)
+            .collect();
         // One-sample-old state, as in the thesis.
         let (x, vp) = self
             .previous
-            .replace((m.state.clone(), v))
-            .unwrap_or((m.state.clone(), v));
-        match self.solve(&x, vp) {
-            Some(u) => vec![u],
+            .replace((m.state.clone(), v.clone()))
+            .unwrap_or((m.state.clone(), v.clone()));
+        match self.solve(&x, &vp) {
+            Some(u) => u,
             None => {
                 self.failures += 1;
-                vec![self.fallback_c * v]
+                v.iter().map(|v| self.fallback_c * v).collect()
             }
         }
     }

@@ -31,46 +31,57 @@ impl Passivity {
     }
 
     /// The realisable intervals [lo, hi] of force at velocity `v`, ascending (empty when none).
+    ///
+    /// With s = u/u_max, a = v_max/v_width and b = v/v_width the set is f(s) ≤ 0 for the
+    /// depressed quartic f(s) = s⁴ + (a² − 1) s² − 2ab s + b² − p_t². Its extrema are the real
+    /// roots of the cubic f'(s) = 0 (closed form); f is monotone between them, so each sign
+    /// change is bracketed and bisected — exact to rounding, a few hundred nanoseconds.
     pub fn intervals(&self, v: f64) -> Vec<(f64, f64)> {
-        // The margin is a quartic in s = u/u_max, negative for |s| beyond sqrt(1/2 + sqrt(1/4 + p_t²)).
-        let s_lim = (0.5 + (0.25 + self.p_t * self.p_t).sqrt()).sqrt() * 1.0001;
-        let n = 2000;
-        let f = |s: f64| self.margin(s * self.u_max, v);
+        let a = self.v_max / self.v_width;
+        let b = v / self.v_width;
+        let p2 = self.p_t * self.p_t;
+        let f = |s: f64| {
+            let s2 = s * s;
+            s2 * s2 + (a * a - 1.0) * s2 - 2.0 * a * b * s + b * b - p2
+        };
+        // f > 0 beyond |s| = sqrt(1/2 + sqrt(1/4 + p_t²)) (the margin's quartic bound).
+        let s_lim = (0.5 + (0.25 + p2).sqrt()).sqrt() * 1.0001;
+        let mut pts = vec![-s_lim];
+        let mut crit = depressed_cubic_roots(0.5 * (a * a - 1.0), -0.5 * a * b);
+        crit.sort_by(f64::total_cmp);
+        pts.extend(crit.into_iter().filter(|c| c.abs() < s_lim));
+        pts.push(s_lim);
+        let feasible = |s: f64| f(s) <= 0.0;
         let mut out = Vec::new();
-        let mut start: Option<f64> = None;
-        let mut prev = (-s_lim, f(-s_lim));
-        if prev.1 >= 0.0 {
-            start = Some(-s_lim);
-        }
-        for i in 1..=n {
-            let s = -s_lim + 2.0 * s_lim * i as f64 / n as f64;
-            let fs = f(s);
-            if (prev.1 < 0.0) != (fs < 0.0) {
-                // Bisection for the crossing.
-                let (mut a, mut b) = (prev.0, s);
-                for _ in 0..60 {
-                    let m = 0.5 * (a + b);
-                    if (f(m) < 0.0) == (prev.1 < 0.0) {
-                        a = m;
-                    } else {
-                        b = m;
-                    }
+        let mut start = feasible(-s_lim).then_some(-s_lim);
+        for w in pts.windows(2) {
+            let (p0, p1) = (w[0], w[1]);
+            let (in0, in1) = (feasible(p0), feasible(p1));
+            if in0 == in1 {
+                continue;
+            }
+            let (mut lo, mut hi) = (p0, p1);
+            for _ in 0..64 {
+                let m = 0.5 * (lo + hi);
+                if m <= lo || m >= hi {
+                    break;
                 }
-                let root = 0.5 * (a + b);
-                if fs >= 0.0 {
-                    start = Some(root);
-                } else if let Some(lo) = start.take() {
-                    out.push((lo * self.u_max, root * self.u_max));
+                if feasible(m) == in0 {
+                    lo = m;
+                } else {
+                    hi = m;
                 }
             }
-            prev = (s, fs);
+            // The boundary point on the feasible side.
+            let root = if in1 { hi } else { lo };
+            if in1 {
+                start = Some(root);
+            } else if let Some(s0) = start.take() {
+                out.push((s0 * self.u_max, root * self.u_max));
+            }
         }
-        if let Some(lo) = start {
-            out.push((lo * self.u_max, s_lim * self.u_max));
-        }
-        // An isolated feasible point (e.g. u = 0 at v = 0 with p_t = 0) has no sign change.
-        if out.is_empty() && f(0.0) >= -1e-15 {
-            out.push((0.0, 0.0));
+        if let Some(s0) = start {
+            out.push((s0 * self.u_max, s_lim * self.u_max));
         }
         out
     }
@@ -92,9 +103,79 @@ impl Passivity {
     }
 }
 
+/// Real roots of s³ + p s + q = 0 (Cardano's formula or the trigonometric form).
+fn depressed_cubic_roots(p: f64, q: f64) -> Vec<f64> {
+    let disc = 0.25 * q * q + p * p * p / 27.0;
+    if disc > 0.0 {
+        let r = disc.sqrt();
+        vec![(-0.5 * q + r).cbrt() + (-0.5 * q - r).cbrt()]
+    } else if p == 0.0 {
+        vec![0.0]
+    } else {
+        let m = 2.0 * (-p / 3.0).sqrt();
+        let theta = ((1.5 * q / p) * (-3.0 / p).sqrt()).clamp(-1.0, 1.0).acos() / 3.0;
+        (0..3)
+            .map(|k| m * (theta - std::f64::consts::TAU * k as f64 / 3.0).cos())
+            .collect()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The set by brute force: the margin sampled on a fine grid (a different method).
+    fn scan(p: &Passivity, v: f64) -> Vec<(f64, f64)> {
+        let n = 200_000;
+        let lim = 1.2;
+        let mut out = Vec::new();
+        let mut start = None;
+        for i in 0..=n {
+            let u = p.u_max * (-lim + 2.0 * lim * i as f64 / n as f64);
+            let inside = p.margin(u, v) >= 0.0;
+            match (inside, start) {
+                (true, None) => start = Some(u),
+                (false, Some(s)) => {
+                    out.push((s, u));
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn quartic_roots_agree_with_a_fine_scan() {
+        let cases = [
+            (FIG30, [3.0, 12.0, 29.0, -7.0, 45.0]),
+            (
+                Passivity {
+                    u_max: 20e3,
+                    v_width: 1.5,
+                    v_max: 2.0,
+                    p_t: 0.2,
+                },
+                [0.0, 0.3, 1.0, -1.8, 2.5],
+            ),
+        ];
+        let step = 2.4 / 200_000.0;
+        for (p, vs) in cases {
+            for v in vs {
+                let exact = p.intervals(v);
+                let grid = scan(&p, v);
+                assert_eq!(
+                    exact.len(),
+                    grid.len(),
+                    "{p:?} v {v}: {exact:?} vs {grid:?}"
+                );
+                for (e, g) in exact.iter().zip(&grid) {
+                    let tol = 2.0 * step * p.u_max;
+                    assert!((e.0 - g.0).abs() < tol && (e.1 - g.1).abs() < tol + step * p.u_max);
+                }
+            }
+        }
+    }
 
     const FIG30: Passivity = Passivity {
         u_max: 1.9,

@@ -5,7 +5,7 @@
 //! its passivity set.
 
 use super::passivity::Passivity;
-use super::plants::StateSpace;
+use super::plants::{DamperSite, StateSpace};
 use super::{Controller, Measurements};
 use nalgebra::{DMatrix, DVector};
 
@@ -38,13 +38,6 @@ pub fn discretise(ss: &StateSpace, dt: f64) -> Discrete {
     }
 }
 
-/// How the plant's states map to the controller's velocity measurements.
-#[derive(Debug, Clone)]
-pub struct DamperMap {
-    /// Per damper: state index of the body velocity and of the wheel velocity.
-    pub velocities: Vec<(usize, usize)>,
-}
-
 /// The recorded outputs of a run (one row per step, the plant outputs then the damper forces).
 #[derive(Debug, Clone)]
 pub struct Run {
@@ -54,26 +47,40 @@ pub struct Run {
     pub y: Vec<Vec<f64>>,
     /// Realised damper forces, one vector per damper.
     pub u: Vec<Vec<f64>>,
+    /// Damper velocities (body − wheel), one vector per damper, m/s.
+    pub v: Vec<Vec<f64>>,
 }
 
-/// Simulates `steps` steps with road velocity inputs `w(k)` (one value per road input, mean over
-/// step k) and the controller; each damper force is projected onto `passivity`.
+/// Simulates `steps` steps of the discrete plant `d` (of `ss`) with road velocity inputs
+/// `w(k, out)` (one value per road input, the mean over step k). The controller runs every
+/// `every` steps on the measurements of that step and its desired forces are held in between;
+/// each damper realises, at every step, the desired force projected onto `passivity` at its
+/// current velocity.
+#[allow(clippy::too_many_arguments)]
 pub fn simulate(
     ss: &StateSpace,
     d: &Discrete,
-    map: &DamperMap,
+    dampers: &[DamperSite],
     passivity: &Passivity,
     controller: &mut dyn Controller,
+    every: usize,
     steps: usize,
-    w: &dyn Fn(usize) -> Vec<f64>,
+    w: &dyn Fn(usize, &mut [f64]),
 ) -> Result<Run, String> {
     let n = ss.a.nrows();
-    let nd = map.velocities.len();
+    let (nd, nw, ny) = (dampers.len(), ss.b_w.ncols(), ss.c.nrows());
+    let every = every.max(1);
     let mut x = DVector::<f64>::zeros(n);
+    let mut x_next = DVector::<f64>::zeros(n);
+    let mut y = DVector::<f64>::zeros(ny);
+    let mut u = DVector::<f64>::zeros(nd);
+    let mut wk = DVector::<f64>::zeros(nw);
+    let mut desired = vec![0.0; nd];
     let mut run = Run {
         t: Vec::with_capacity(steps),
-        y: vec![Vec::with_capacity(steps); ss.c.nrows()],
+        y: vec![Vec::with_capacity(steps); ny],
         u: vec![Vec::with_capacity(steps); nd],
+        v: vec![Vec::with_capacity(steps); nd],
     };
     let mut m = Measurements {
         t: 0.0,
@@ -82,35 +89,40 @@ pub fn simulate(
         state: vec![0.0; n],
     };
     for k in 0..steps {
-        m.t = k as f64 * d.dt;
-        for (i, &(b, wh)) in map.velocities.iter().enumerate() {
-            m.v_body[i] = x[b];
-            m.v_wheel[i] = x[wh];
+        let t = k as f64 * d.dt;
+        for (i, site) in dampers.iter().enumerate() {
+            m.v_body[i] = site.body.dot(&x);
+            m.v_wheel[i] = site.wheel.dot(&x);
         }
-        m.state.copy_from_slice(x.as_slice());
-        let desired = controller.command(&m);
-        let u = DVector::from_iterator(
-            nd,
-            (0..nd).map(|i| {
-                passivity.project(
-                    desired.get(i).copied().unwrap_or(0.0),
-                    m.v_body[i] - m.v_wheel[i],
-                )
-            }),
-        );
-        let wk = DVector::from_vec(w(k));
-        let y = &ss.c * &x + &ss.d_u * &u + &ss.d_w * &wk;
+        if k % every == 0 {
+            m.t = t;
+            m.state.copy_from_slice(x.as_slice());
+            let cmd = controller.command(&m);
+            for (i, dsr) in desired.iter_mut().enumerate() {
+                *dsr = cmd.get(i).copied().unwrap_or(0.0);
+            }
+        }
+        for i in 0..nd {
+            let v = m.v_body[i] - m.v_wheel[i];
+            u[i] = passivity.project(desired[i], v);
+            run.v[i].push(v);
+            run.u[i].push(u[i]);
+        }
+        w(k, wk.as_mut_slice());
+        y.gemv(1.0, &ss.c, &x, 0.0);
+        y.gemv(1.0, &ss.d_u, &u, 1.0);
+        y.gemv(1.0, &ss.d_w, &wk, 1.0);
         if !y.iter().all(|v| v.is_finite()) {
-            return Err(format!("the simulation diverged at t = {} s", m.t));
+            return Err(format!("the simulation diverged at t = {t} s"));
         }
-        run.t.push(m.t);
+        run.t.push(t);
         for (j, v) in y.iter().enumerate() {
             run.y[j].push(*v);
         }
-        for (i, v) in u.iter().enumerate() {
-            run.u[i].push(*v);
-        }
-        x = &d.phi * &x + &d.gamma_u * &u + &d.gamma_w * &wk;
+        x_next.gemv(1.0, &d.phi, &x, 0.0);
+        x_next.gemv(1.0, &d.gamma_u, &u, 1.0);
+        x_next.gemv(1.0, &d.gamma_w, &wk, 1.0);
+        std::mem::swap(&mut x, &mut x_next);
     }
     Ok(run)
 }
@@ -137,16 +149,29 @@ mod tests {
             v_max: 1e9,
             p_t: 1.0,
         };
-        let map = DamperMap {
-            velocities: vec![(1, 3)],
-        };
+        let unit = |i: usize| nalgebra::DVector::from_fn(4, |j, _| if j == i { 1.0 } else { 0.0 });
+        let sites = [DamperSite {
+            name: "front".into(),
+            body: unit(1),
+            wheel: unit(3),
+        }];
         let (f, z0) = (1.5, 0.005);
         let w = std::f64::consts::TAU * f;
-        let road = move |k: usize| {
+        let road = move |k: usize, out: &mut [f64]| {
             let (t0, t1) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
-            vec![z0 * ((w * t1).sin() - (w * t0).sin()) / 1e-3]
+            out[0] = z0 * ((w * t1).sin() - (w * t0).sin()) / 1e-3;
         };
-        let run = simulate(&ss, &d, &map, &wide, &mut Passive { c: 0.0 }, 30_000, &road).unwrap();
+        let run = simulate(
+            &ss,
+            &d,
+            &sites,
+            &wide,
+            &mut Passive { c: 0.0 },
+            1,
+            30_000,
+            &road,
+        )
+        .unwrap();
         let tail = &run.y[0][20_000..];
         let amp = 0.5
             * (tail.iter().cloned().fold(f64::MIN, f64::max)

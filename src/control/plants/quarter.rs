@@ -1,28 +1,8 @@
-//! Truck ride models in state-space form with the thesis's nomenclature:
-//! ẋ = A x + B_u u + B_w w, y = C x + D_u u + D_w w.
+//! The quarter truck (2 DoF, front corner), written out by hand: the reference the lumped
+//! assembler is checked against.
 
+use super::StateSpace;
 use nalgebra::DMatrix;
-
-/// A linear plant.
-#[derive(Debug, Clone)]
-pub struct StateSpace {
-    /// State names (with units).
-    pub states: Vec<String>,
-    /// Output names (with units).
-    pub outputs: Vec<String>,
-    /// A.
-    pub a: DMatrix<f64>,
-    /// B_u (damper forces).
-    pub b_u: DMatrix<f64>,
-    /// B_w (road inputs).
-    pub b_w: DMatrix<f64>,
-    /// C.
-    pub c: DMatrix<f64>,
-    /// D_u.
-    pub d_u: DMatrix<f64>,
-    /// D_w.
-    pub d_w: DMatrix<f64>,
-}
 
 /// Quarter truck (front corner) parameters, SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
