@@ -41,6 +41,7 @@ fn run(model: &str, duration: f64, controllers: &[&str]) -> Vec<Row> {
         2.0,
         &names(controllers),
         &Config::default(),
+        &|_| {},
     )
     .unwrap();
     eprintln!("{model}:\n{}", table(&rows));

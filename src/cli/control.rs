@@ -198,6 +198,16 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
             (road, 1.0, 2.0)
         }
     };
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(a.controllers.len() as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {pos}/{len} controllers {msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar.set_message(format!("on the {} model", model.name));
+    bar.enable_steady_tick(std::time::Duration::from_millis(200));
     let rows = compare(
         &model,
         &road,
@@ -207,8 +217,10 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
         skip,
         &a.controllers,
         &cfg,
-    )
-    .map_err(Error::Input)?;
+        &|_| bar.inc(1),
+    );
+    bar.finish_and_clear();
+    let rows = rows.map_err(Error::Input)?;
     for r in rows.iter().filter(|r| r.fallbacks > 0) {
         eprintln!(
             "warning: {}: {} samples fell back to the passive damping (QP not solved)",

@@ -302,7 +302,8 @@ pub fn run_with(
     )
 }
 
-/// Runs every controller on the road at `speed` m/s for `duration` s. The first `skip` seconds
+/// Runs every controller on the road at `speed` m/s for `duration` s (in parallel, one run per
+/// controller; `done` is called with each finished controller's name). The first `skip` seconds
 /// are not evaluated (start-up of the weighting filter and of the plant).
 #[allow(clippy::too_many_arguments)]
 pub fn compare(
@@ -314,38 +315,50 @@ pub fn compare(
     skip: f64,
     names: &[String],
     cfg: &Config,
+    done: &(dyn Fn(&str) + Sync),
 ) -> Result<Vec<Row>, String> {
+    use rayon::prelude::*;
     cfg.check()?;
+    for n in names {
+        if !CONTROLLERS.contains(&n.as_str()) {
+            return Err(format!(
+                "unknown controller `{n}` ({})",
+                CONTROLLERS.join(", ")
+            ));
+        }
+    }
     let (dt, _) = cfg.steps();
     let wk = Weighting::Wk.digital(1.0 / dt)?;
-    let mut rows = Vec::new();
-    for name in names {
-        let (run, fallbacks) = run_one(model, profile, speed, duration, scale, name, cfg)?;
-        let skip = ((skip / dt) as usize).min(run.t.len().saturating_sub(1));
-        let acc = wk.apply(&run.y[model.cab_accel]);
-        let acc = &acc[skip..];
-        let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let mean_rms = |idx: &[usize]| {
-            idx.iter().map(|&i| rms(&run.y[i][skip..])).sum::<f64>() / idx.len().max(1) as f64
-        };
-        let tyre0 = model.tyre_front.first().map(|&i| run.y[i][skip..].to_vec());
-        rows.push(Row {
-            controller: name.clone(),
-            cab_iso_rms: rms(acc),
-            cab_iso_max: peak(acc),
-            tyre_rms: mean_rms(&model.tyre_front),
-            defl_rms: mean_rms(&model.defl_front),
-            defl_max: model
-                .defl_front
-                .iter()
-                .map(|&i| peak(&run.y[i][skip..]))
-                .fold(0.0, f64::max),
-            fallbacks,
-            signals: (acc.to_vec(), tyre0.unwrap_or_default()),
-            damper: (run.v[0][skip..].to_vec(), run.u[0][skip..].to_vec()),
-        });
-    }
-    Ok(rows)
+    names
+        .par_iter()
+        .map(|name| {
+            let (run, fallbacks) = run_one(model, profile, speed, duration, scale, name, cfg)?;
+            done(name);
+            let skip = ((skip / dt) as usize).min(run.t.len().saturating_sub(1));
+            let acc = wk.apply(&run.y[model.cab_accel]);
+            let acc = &acc[skip..];
+            let peak = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let mean_rms = |idx: &[usize]| {
+                idx.iter().map(|&i| rms(&run.y[i][skip..])).sum::<f64>() / idx.len().max(1) as f64
+            };
+            let tyre0 = model.tyre_front.first().map(|&i| run.y[i][skip..].to_vec());
+            Ok(Row {
+                controller: name.clone(),
+                cab_iso_rms: rms(acc),
+                cab_iso_max: peak(acc),
+                tyre_rms: mean_rms(&model.tyre_front),
+                defl_rms: mean_rms(&model.defl_front),
+                defl_max: model
+                    .defl_front
+                    .iter()
+                    .map(|&i| peak(&run.y[i][skip..]))
+                    .fold(0.0, f64::max),
+                fallbacks,
+                signals: (acc.to_vec(), tyre0.unwrap_or_default()),
+                damper: (run.v[0][skip..].to_vec(), run.u[0][skip..].to_vec()),
+            })
+        })
+        .collect()
 }
 
 /// The CSV table with Eq. (12) differences against the `passive` row (when present).
