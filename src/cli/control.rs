@@ -51,7 +51,9 @@ pub struct CompareArgs {
     /// Road seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Controllers: passive, skyhook, groundhook, hybrid, lq, mpc (comma-separated).
+    /// Controllers (comma-separated): passive, skyhook, groundhook, hybrid (continuous, Eq. 14),
+    /// skyhook-onoff, groundhook-onoff, hybrid-onoff (switching between 5 and 30 kN s/m), lq
+    /// (clipped LQ), mpc.
     #[arg(
         long,
         value_delimiter = ',',

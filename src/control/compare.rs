@@ -29,7 +29,23 @@ pub const TRUCK_DAMPER: Passivity = Passivity {
 pub const PASSIVE_C: f64 = 15e3;
 
 /// Controller names `compare` knows.
-pub const CONTROLLERS: &[&str] = &["passive", "skyhook", "groundhook", "hybrid", "lq", "mpc"];
+pub const CONTROLLERS: &[&str] = &[
+    "passive",
+    "skyhook",
+    "groundhook",
+    "hybrid",
+    "skyhook-onoff",
+    "groundhook-onoff",
+    "hybrid-onoff",
+    "lq",
+    "mpc",
+];
+
+/// On-off switching between the damper's softest useful setting and a hard one, N s/m.
+const ON_OFF: Mode = Mode::OnOff {
+    c_min: 5e3,
+    c_max: 30e3,
+};
 
 /// Controller settings shared by the model-based controllers.
 #[derive(Debug, Clone, PartialEq)]
@@ -163,6 +179,9 @@ pub fn controller(
         "skyhook" => Box::new(Hybrid::new(25e3, 1.0, Mode::Continuous)),
         "groundhook" => Box::new(Hybrid::new(10e3, 0.0, Mode::Continuous)),
         "hybrid" => Box::new(Hybrid::new(20e3, 0.5, Mode::Continuous)),
+        "skyhook-onoff" => Box::new(Hybrid::new(25e3, 1.0, ON_OFF)),
+        "groundhook-onoff" => Box::new(Hybrid::new(10e3, 0.0, ON_OFF)),
+        "hybrid-onoff" => Box::new(Hybrid::new(20e3, 0.5, ON_OFF)),
         "lq" => {
             // Designed on the passively damped plant; u = c v − K x is the total force.
             let ss = model.with_passive(cfg.passive_c);
