@@ -64,10 +64,19 @@ fn bench(c: &mut Criterion) {
         for ctl_name in ["mpc", "lq"] {
             let mut ctl = controller(ctl_name, &model, &d, &cfg).unwrap();
             let mut i = 0;
+            // One sample: the controller's command and its realisation in the passivity set
+            // (what the damper does with it).
             c.bench_function(&format!("{name}_{ctl_name}_step"), |b| {
                 b.iter(|| {
                     i = (i + 1) % traj.len();
-                    black_box(ctl.command(black_box(&traj[i])))
+                    let m = black_box(&traj[i]);
+                    let u = ctl.command(m);
+                    let realised: f64 = u
+                        .iter()
+                        .zip(m.v_body.iter().zip(&m.v_wheel))
+                        .map(|(f, (b, w))| TRUCK_DAMPER.project(*f, b - w))
+                        .sum();
+                    black_box(realised)
                 })
             });
             if ctl_name == "mpc" {

@@ -158,6 +158,7 @@ pub struct ProbeSection {
 }
 
 /// A scene ready to run.
+#[derive(Debug, Clone)]
 pub struct Scene {
     /// The scene file name.
     pub file: String,
@@ -337,11 +338,12 @@ impl Scene {
             };
             let point = Point3::from(p.point.unwrap_or([0.0; 3]));
             let kind = match p.kind.as_str() {
-                "position" | "velocity" | "acceleration" => {
+                "position" | "velocity" | "acceleration" | "pose" => {
                     let link = self.link(&key, &need(&p.link, "link")?)?;
                     match p.kind.as_str() {
                         "position" => ProbeKind::Position { link, point },
                         "velocity" => ProbeKind::Velocity { link, point },
+                        "pose" => ProbeKind::Pose { link },
                         _ => ProbeKind::Acceleration { link, point },
                     }
                 }
@@ -386,8 +388,8 @@ impl Scene {
                     return Err(self.err(
                         format!("{key}.type"),
                         format!(
-                        "unknown probe type \"{other}\" (position, velocity, acceleration, joint, \
-                             element, closure_gap, closure_reaction, joint_reaction)"
+                        "unknown probe type \"{other}\" (position, velocity, acceleration, pose, \
+                             joint, element, closure_gap, closure_reaction, joint_reaction)"
                     ),
                     ))
                 }
@@ -420,6 +422,47 @@ impl Scene {
             self.spec.run.output_dt_s,
             progress,
         )
+    }
+
+    /// [`Scene::run`], also recording every link's world pose at the output times (what
+    /// `truckdyn view --replay` plays back): (probe table, pose table with columns
+    /// `t_s, <link>_x_m, <link>_y_m, <link>_z_m, <link>_qw, <link>_qx, <link>_qy, <link>_qz`).
+    pub fn run_with_poses(&self, progress: &mut dyn FnMut(f64)) -> Result<(Recorder, Recorder)> {
+        let (mut sim, mut probes) = self.build()?;
+        let n_probe = probes.len();
+        probes.extend(
+            self.model
+                .links
+                .iter()
+                .enumerate()
+                .map(|(i, l)| Probe::new(&l.name, ProbeKind::Pose { link: i })),
+        );
+        let all = run_simulation(
+            &mut sim,
+            &mut probes,
+            self.spec.run.duration_s,
+            self.spec.run.output_dt_s,
+            progress,
+        )?;
+        let split = 1 + probes[..n_probe]
+            .iter()
+            .map(|p| p.columns(&sim).len())
+            .sum::<usize>();
+        let pick = |range: std::ops::Range<usize>| Recorder {
+            columns: std::iter::once(all.columns[0].clone())
+                .chain(all.columns[range.clone()].iter().cloned())
+                .collect(),
+            rows: all
+                .rows
+                .iter()
+                .map(|r| {
+                    std::iter::once(r[0])
+                        .chain(r[range.clone()].iter().copied())
+                        .collect()
+                })
+                .collect(),
+        };
+        Ok((pick(1..split), pick(split..all.columns.len())))
     }
 }
 

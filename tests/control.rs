@@ -2,10 +2,8 @@
 //! on the quarter truck, the 11-DoF half truck and the roll-plane models, over a random class-C
 //! road at 80 km/h; and the half truck's time simulation against its frequency response.
 //!
-//! Where our models disagree with the thesis, the test states it and does not tune for it:
-//! pure continuous groundhook (gain 10 kN s/m, no force when its condition fails) raises the
-//! front tyre force here, because only the damper's minimum damping acts in its off phases and
-//! the body mode is then under-damped (see docs/control.md).
+//! Where our models disagree with the thesis, the test states it and does not tune for it
+//! (see docs/control.md).
 
 use truckdyn::analysis::psd::Welch;
 use truckdyn::control::compare::{compare, table, Config, Row, TRUCK_DAMPER};
@@ -82,8 +80,10 @@ fn quarter_truck_semi_active_beats_passive_where_the_thesis_says() {
     assert!(lq.cab_iso_rms < p.cab_iso_rms && lq.tyre_rms < p.tyre_rms);
     assert!(mpc.cab_iso_rms < p.cab_iso_rms);
     assert_eq!(mpc.fallbacks, 0);
-    assert!(get(&rows, "groundhook").tyre_rms > 0.0);
-    assert!(TRUCK_DAMPER.contains(0.0, 0.0));
+    // Realised forces never leave the passivity set.
+    for (v, u) in lq.damper.0.iter().zip(&lq.damper.1).step_by(37) {
+        assert!(TRUCK_DAMPER.margin(*u, *v) >= -1e-9);
+    }
 }
 
 #[test]
@@ -91,12 +91,32 @@ fn half_truck_mpc_and_skyhook_improve_comfort_on_a_class_c_road() {
     // Issue 7's expectations on the 11-DoF half truck, class C, 80 km/h:
     // MPC lowers the ISO-weighted cab acceleration RMS without raising the front tyre-force RMS;
     // continuous skyhook lowers the cab acceleration below wheel hop (0.5–8 Hz band).
-    let rows = run("half", 20.0, &["passive", "skyhook", "groundhook", "mpc"]);
-    let (p, sky, mpc) = (
+    let rows = run(
+        "half",
+        20.0,
+        &["passive", "skyhook", "groundhook", "lq", "mpc"],
+    );
+    let (p, sky, ground, lq, mpc) = (
         get(&rows, "passive"),
         get(&rows, "skyhook"),
+        get(&rows, "groundhook"),
+        get(&rows, "lq"),
         get(&rows, "mpc"),
     );
+    // Disagreement with the thesis, stated, not tuned away: groundhook does not lower the total
+    // front tyre-force RMS below the 15 kN s/m passive damper here (for no gain from 5 to
+    // 80 kN s/m; docs/control.md) — between its switching phases only the damper's minimum
+    // damping acts on the body mode, which dominates the tyre force on a class-C road. What it
+    // does, as groundhook should, is hold the wheel: around wheel hop (8–14 Hz) its tyre force
+    // is well below skyhook's.
+    let hop = |r: &Row| band_ms(&r.signals.1[0], 8.0, 14.0).sqrt();
+    assert!(
+        hop(ground) < 0.85 * hop(sky),
+        "wheel-hop tyre force: groundhook {} vs skyhook {}",
+        hop(ground),
+        hop(sky)
+    );
+    assert!(lq.cab_iso_rms < p.cab_iso_rms && lq.tyre_rms < p.tyre_rms);
     assert!(
         mpc.cab_iso_rms < p.cab_iso_rms,
         "mpc {} vs passive {}",
@@ -196,4 +216,27 @@ fn half_truck_time_simulation_matches_its_frequency_response_with_wheelbase_dela
             "{name}: simulated {amp} vs frequency response {want}"
         );
     }
+}
+
+#[test]
+fn half_truck_riccati_residual_is_below_1e_9() {
+    // The clipped LQ's design on the 22-state half truck: the CARE with the cross term holds to
+    // an absolute residual below 1e-9 (max entry of AᵀX + XA − (XB + N̄)R̄⁻¹(BᵀX + N̄ᵀ) + Q̄).
+    use nalgebra::{DMatrix, DVector};
+    use truckdyn::control::lqr;
+    let m = RideModel::by_name("half").unwrap();
+    let ss = m.with_passive(15e3);
+    let rows = [m.cab_accel, m.tyre_front[0], m.defl_front[0]];
+    let pick = |x: &DMatrix<f64>| DMatrix::from_fn(3, x.ncols(), |i, j| x[(rows[i], j)]);
+    let (c, d) = (pick(&ss.c), pick(&ss.d_u));
+    let q = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 1.0 / 25e6, 1.0 / 0.0025]));
+    let r = DMatrix::from_element(1, 1, 0.1 / 4e8);
+    let n = DMatrix::zeros(3, 1);
+    let sol = lqr::solve_output(&ss.a, &ss.b_u, &c, &d, &q, &r, &n).unwrap();
+    let (qb, rb, nb) = lqr::state_weights(&c, &d, &q, &r, &n);
+    let res = lqr::care_residual(&ss.a, &ss.b_u, &qb, &rb, &nb, &sol.x);
+    assert!(res < 1e-9, "residual {res:e}");
+    // The closed loop is stable.
+    let acl = &ss.a - &ss.b_u * &sol.k;
+    assert!(acl.complex_eigenvalues().iter().all(|e| e.re < 0.0));
 }

@@ -1,7 +1,7 @@
 //! `truckdyn control ...`: passive vs semi-active dampers, and frequency responses.
 
 use crate::analysis::psd::Welch;
-use crate::control::compare::{compare, table, Config, Row, PASSIVE_C, TRUCK_DAMPER};
+use crate::control::compare::{compare, table, Config, Row, CONTROLLERS, PASSIVE_C, TRUCK_DAMPER};
 use crate::control::frequency::{self, log_space};
 use crate::control::plants::RideModel;
 use crate::error::{Error, Result};
@@ -79,6 +79,18 @@ pub struct CompareArgs {
     /// LQ/MPC weight of the damper force, relative to (u_max = 20 kN)⁻².
     #[arg(long, default_value_t = 0.1)]
     pub force_weight: f64,
+    /// Skyhook gain K (Eq. 14), N s/m.
+    #[arg(long, default_value_t = 25e3)]
+    pub skyhook_gain_n_s_m: f64,
+    /// Groundhook gain K, N s/m.
+    #[arg(long, default_value_t = 10e3)]
+    pub groundhook_gain_n_s_m: f64,
+    /// Hybrid gain K, N s/m.
+    #[arg(long, default_value_t = 20e3)]
+    pub hybrid_gain_n_s_m: f64,
+    /// Hybrid blend α (1 = skyhook, 0 = groundhook).
+    #[arg(long, default_value_t = 0.5)]
+    pub hybrid_alpha: f64,
     /// Passive reference damping per damper (also the clipped LQ's design point), N s/m.
     #[arg(long, default_value_t = PASSIVE_C)]
     pub passive_damping_n_s_m: f64,
@@ -158,9 +170,25 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
         force_weight: a.force_weight,
         passive_c: a.passive_damping_n_s_m,
         damper: TRUCK_DAMPER,
+        gains: [
+            a.skyhook_gain_n_s_m,
+            a.groundhook_gain_n_s_m,
+            a.hybrid_gain_n_s_m,
+        ],
+        alpha: a.hybrid_alpha,
     };
     cfg.check()
         .map_err(|e| Error::Input(format!("control compare: {e}")))?;
+    if let Some(bad) = a
+        .controllers
+        .iter()
+        .find(|c| !CONTROLLERS.contains(&c.as_str()))
+    {
+        return Err(Error::Input(format!(
+            "--controllers: unknown controller `{bad}` ({})",
+            CONTROLLERS.join(", ")
+        )));
+    }
     let v = a.speed_kmh / 3.6;
     let length =
         v * a.duration_s + model.road.iter().map(|r| r.offset_m).fold(0.0, f64::max) + 10.0;
@@ -222,7 +250,8 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
         &|_| bar.inc(1),
     );
     bar.finish_and_clear();
-    let rows = rows.map_err(Error::Input)?;
+    // The inputs were checked above: what fails now is the computation (exit code 1).
+    let rows = rows.map_err(Error::Computation)?;
     for r in rows.iter().filter(|r| r.fallbacks > 0) {
         eprintln!(
             "warning: {}: {} samples fell back to the passive damping (QP not solved)",
@@ -244,51 +273,66 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
     Ok(())
 }
 
+fn psd_series(name: String, x: &[f64], fs: f64, dashed: bool) -> Result<Series> {
+    let s = Welch::new(x.len().min(8192))
+        .estimate(x, fs)
+        .map_err(Error::Computation)?;
+    Ok(Series {
+        name,
+        x: s.freq[1..].to_vec(),
+        y: s.psd[1..].to_vec(),
+        dashed,
+    })
+}
+
 fn plots(dir: &Path, rows: &[Row], fs: f64) -> Result<()> {
-    let spectra = |pick: fn(&Row) -> &Vec<f64>| -> Result<Vec<Series>> {
-        rows.iter()
-            .filter(|r| pick(r).len() >= 256)
-            .map(|r| {
-                let s = Welch::new(pick(r).len().min(8192))
-                    .estimate(pick(r), fs)
-                    .map_err(Error::Computation)?;
-                Ok(Series {
-                    name: r.controller.clone(),
-                    x: s.freq[1..].to_vec(),
-                    y: s.psd[1..].to_vec(),
-                    dashed: false,
-                })
-            })
-            .collect()
-    };
-    type Pick = fn(&Row) -> &Vec<f64>;
-    let psd: [(&str, &str, &str, Pick); 2] = [
+    let long = |x: &[f64]| x.len() >= 256;
+    // Figure 31: the weighted cab acceleration.
+    let cab = rows
+        .iter()
+        .filter(|r| long(&r.signals.0))
+        .map(|r| psd_series(r.controller.clone(), &r.signals.0, fs, false))
+        .collect::<Result<Vec<_>>>()?;
+    // Figure 32: the front tyre forces (left solid, right dashed on two-track models).
+    let mut tyre = Vec::new();
+    for r in rows {
+        let n = r.signals.1.len();
+        for (i, x) in r.signals.1.iter().enumerate().filter(|(_, x)| long(x)) {
+            let name = match (n, i) {
+                (1, _) => r.controller.clone(),
+                (_, 0) => format!("{} left", r.controller),
+                _ => format!("{} right", r.controller),
+            };
+            tyre.push(psd_series(name, x, fs, i > 0)?);
+        }
+    }
+    for (file, title, unit, series) in [
         (
             "psd_cab_accel_iso.png",
             "PSD of the Wk-weighted cab acceleration",
             "(m/s²)²/Hz",
-            |r| &r.signals.0,
+            cab,
         ),
         (
             "psd_tyre_force.png",
             "PSD of the dynamic front tyre force",
             "N²/Hz",
-            |r| &r.signals.1,
+            tyre,
         ),
-    ];
-    for (file, title, unit, pick) in psd {
+    ] {
         let panel = Panel {
             title: title.into(),
             x_label: "frequency [Hz]".into(),
             y_label: unit.into(),
             log_x: true,
             log_y: true,
-            series: spectra(pick)?,
+            series,
             ..Default::default()
         };
         plot::draw(&dir.join(file), &[panel], 1000, 650)?;
     }
-    // Figure 33: realised force against damper velocity, with the passivity boundary.
+    // Figure 33: desired and realised force against damper velocity, with the passivity
+    // boundary.
     let vmax = rows
         .iter()
         .flat_map(|r| r.damper.0.iter())
@@ -304,23 +348,8 @@ fn plots(dir: &Path, rows: &[Row], fs: f64) -> Result<()> {
         lo.push(iv.iter().map(|i| i.0).fold(f64::NAN, f64::min));
         hi.push(iv.iter().map(|i| i.1).fold(f64::NAN, f64::max));
     }
-    let points = rows
-        .iter()
-        .map(|r| {
-            let step = (r.damper.0.len() / 3000).max(1);
-            Series {
-                name: r.controller.clone(),
-                x: r.damper.0.iter().step_by(step).copied().collect(),
-                y: r.damper.1.iter().step_by(step).map(|f| f / 1e3).collect(),
-                dashed: false,
-            }
-        })
-        .collect();
-    let panel = Panel {
-        title: "Front damper: realised force vs velocity (passivity set of Eq. 13)".into(),
-        x_label: "damper velocity [m/s]".into(),
-        y_label: "force [kN]".into(),
-        series: vec![
+    let boundary = || {
+        vec![
             Series {
                 name: "passivity boundary".into(),
                 x: vs.clone(),
@@ -329,15 +358,47 @@ fn plots(dir: &Path, rows: &[Row], fs: f64) -> Result<()> {
             },
             Series {
                 name: String::new(),
-                x: vs,
+                x: vs.clone(),
                 y: lo.iter().map(|f| f / 1e3).collect(),
                 dashed: true,
             },
-        ],
-        points,
+        ]
+    };
+    let points = |pick: fn(&Row) -> &Vec<f64>| -> Vec<Series> {
+        rows.iter()
+            .map(|r| {
+                let step = (r.damper.0.len() / 3000).max(1);
+                Series {
+                    name: r.controller.clone(),
+                    x: r.damper.0.iter().step_by(step).copied().collect(),
+                    y: pick(r).iter().step_by(step).map(|f| f / 1e3).collect(),
+                    dashed: false,
+                }
+            })
+            .collect()
+    };
+    let desired = Panel {
+        title: "Front damper: desired force (controller) vs velocity".into(),
+        x_label: "damper velocity [m/s]".into(),
+        y_label: "force [kN]".into(),
+        series: boundary(),
+        points: points(|r| &r.damper.2),
         ..Default::default()
     };
-    plot::draw(&dir.join("damper_force_velocity.png"), &[panel], 1000, 700)
+    let realised = Panel {
+        title: "Front damper: realised force vs velocity (passivity set of Eq. 13)".into(),
+        x_label: "damper velocity [m/s]".into(),
+        y_label: "force [kN]".into(),
+        series: boundary(),
+        points: points(|r| &r.damper.1),
+        ..Default::default()
+    };
+    plot::draw(
+        &dir.join("damper_force_velocity.png"),
+        &[desired, realised],
+        1000,
+        1300,
+    )
 }
 
 fn run_freq(a: &FreqArgs) -> Result<()> {

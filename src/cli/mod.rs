@@ -12,6 +12,7 @@ mod road;
 mod run;
 mod study;
 mod sweep;
+pub mod view;
 
 use crate::error::Result;
 use crate::model::Override;
@@ -67,6 +68,10 @@ pub enum Command {
         #[command(subcommand)]
         tool: control::ControlTool,
     },
+    /// Open the 3-D viewer (cargo feature `viewer`): the model from its URDF visuals, a live
+    /// Rapier simulation of a scene, kinematic sliders through the exact solver, or the replay of
+    /// a recorded run; `--screenshot F --frames N` renders N frames to a PNG and exits.
+    View(view::ViewArgs),
     /// Engine-mount models: stiffness/damping characterisation, plots, identification.
     Mount {
         /// Mount tool.
@@ -115,6 +120,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
         Command::Sweep(a) => sweep::run(&a),
         Command::Control { tool } => control::run(&tool),
         Command::Study(a) => study::run(&a),
+        Command::View(a) => view::run(&a),
     }
 }
 

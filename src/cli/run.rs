@@ -31,11 +31,11 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
             b.set_position((f * 1000.0) as u64);
         }
     };
-    let rec = scene.run(&mut progress);
+    let rec = scene.run_with_poses(&mut progress);
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let rec = rec?;
+    let (rec, poses) = rec?;
     let wall = start.elapsed().as_secs_f64();
     let sim_t = scene.spec.run.duration_s;
     eprintln!(
@@ -70,10 +70,23 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
             })?;
             rec.write_csv(std::io::BufWriter::new(f))
                 .map_err(|e| Error::Input(format!("{}: {e}", csv_path.display())))?;
+            let pose_path = dir.join("poses.csv");
+            let f = std::fs::File::create(&pose_path).map_err(|source| Error::Io {
+                path: pose_path.clone(),
+                source,
+            })?;
+            poses
+                .write_csv(std::io::BufWriter::new(f))
+                .map_err(|e| Error::Input(format!("{}: {e}", pose_path.display())))?;
             let sum_path = dir.join("summary.json");
             let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
             super::emit(&(text + "\n"), Some(&sum_path))?;
-            eprintln!("wrote {} and {}", csv_path.display(), sum_path.display());
+            eprintln!(
+                "wrote {}, {} and {}",
+                csv_path.display(),
+                pose_path.display(),
+                sum_path.display()
+            );
         }
         None => {
             rec.write_csv(std::io::stdout().lock())

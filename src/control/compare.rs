@@ -67,6 +67,10 @@ pub struct Config {
     pub passive_c: f64,
     /// The damper.
     pub damper: Passivity,
+    /// Gains K of skyhook, groundhook and hybrid (Eq. 14), N s/m.
+    pub gains: [f64; 3],
+    /// The hybrid's blend α.
+    pub alpha: f64,
 }
 
 impl Default for Config {
@@ -80,6 +84,8 @@ impl Default for Config {
             force_weight: 0.1,
             passive_c: PASSIVE_C,
             damper: TRUCK_DAMPER,
+            gains: [25e3, 10e3, 20e3],
+            alpha: 0.5,
         }
     }
 }
@@ -99,6 +105,38 @@ impl Config {
             if !(v > 0.0 && v.is_finite()) {
                 return Err(format!("{what} = {v} must be positive"));
             }
+        }
+        for (what, scale) in [
+            ("acceleration scale", self.accel_scale),
+            ("tyre force scale", self.tyre_force_scale),
+            ("deflection scale", self.defl_scale),
+        ] {
+            let w = scale.powi(-2);
+            if !(w.is_finite() && w > 0.0) {
+                return Err(format!(
+                    "{what} = {scale} gives the weight {w}: use a scale between 1e-100 and 1e100"
+                ));
+            }
+        }
+        if !((self.force_weight / self.damper.u_max.powi(2)).is_finite()
+            && self.force_weight <= 1e12)
+        {
+            return Err(format!("force weight = {} is too large", self.force_weight));
+        }
+        if !(1e-3..=1e7).contains(&self.passive_c) {
+            return Err(format!(
+                "passive damping = {} N s/m must be in [1e-3, 1e7]",
+                self.passive_c
+            ));
+        }
+        if !self.gains.iter().all(|g| (0.0..=1e7).contains(g)) {
+            return Err(format!(
+                "skyhook/groundhook/hybrid gains = {:?} N s/m must be in [0, 1e7]",
+                self.gains
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.alpha) {
+            return Err(format!("hybrid alpha = {} must be in [0, 1]", self.alpha));
         }
         if !(10.0..=20_000.0).contains(&self.sample_hz) {
             return Err(format!(
@@ -157,10 +195,12 @@ pub struct Row {
     pub defl_max: f64,
     /// Samples where the MPC's QP failed and the passive fallback acted.
     pub fallbacks: usize,
-    /// The weighted cab acceleration and the first front tyre force (for spectra).
-    pub signals: (Vec<f64>, Vec<f64>),
-    /// The first damper's velocity (m/s) and realised force (N), for the scatter plot.
-    pub damper: (Vec<f64>, Vec<f64>),
+    /// The weighted cab acceleration and the front tyre forces, one vector per front wheel
+    /// (for spectra).
+    pub signals: (Vec<f64>, Vec<Vec<f64>>),
+    /// The first damper's velocity (m/s), realised force (N) and desired force (N), for the
+    /// scatter plot.
+    pub damper: (Vec<f64>, Vec<f64>, Vec<f64>),
 }
 
 /// Builds a controller by name for `model` (`d`: the plant discretised at the controller's
@@ -176,12 +216,12 @@ pub fn controller(
     let r_weight = cfg.force_weight / cfg.damper.u_max.powi(2);
     Ok(match name {
         "passive" => Box::new(Passive { c: cfg.passive_c }),
-        "skyhook" => Box::new(Hybrid::new(25e3, 1.0, Mode::Continuous)),
-        "groundhook" => Box::new(Hybrid::new(10e3, 0.0, Mode::Continuous)),
-        "hybrid" => Box::new(Hybrid::new(20e3, 0.5, Mode::Continuous)),
-        "skyhook-onoff" => Box::new(Hybrid::new(25e3, 1.0, ON_OFF)),
-        "groundhook-onoff" => Box::new(Hybrid::new(10e3, 0.0, ON_OFF)),
-        "hybrid-onoff" => Box::new(Hybrid::new(20e3, 0.5, ON_OFF)),
+        "skyhook" => Box::new(Hybrid::new(cfg.gains[0], 1.0, Mode::Continuous)),
+        "groundhook" => Box::new(Hybrid::new(cfg.gains[1], 0.0, Mode::Continuous)),
+        "hybrid" => Box::new(Hybrid::new(cfg.gains[2], cfg.alpha, Mode::Continuous)),
+        "skyhook-onoff" => Box::new(Hybrid::new(cfg.gains[0], 1.0, ON_OFF)),
+        "groundhook-onoff" => Box::new(Hybrid::new(cfg.gains[1], 0.0, ON_OFF)),
+        "hybrid-onoff" => Box::new(Hybrid::new(cfg.gains[2], cfg.alpha, ON_OFF)),
         "lq" => {
             // Designed on the passively damped plant; u = c v − K x is the total force.
             let ss = model.with_passive(cfg.passive_c);
@@ -231,7 +271,7 @@ pub fn controller(
     })
 }
 
-/// LQ about the passive damper: total desired force c·v − K x (allocation-free).
+/// LQ about the passive damper: total desired force c·v − K x (no matrix allocation per sample).
 pub struct LqAroundPassive {
     inner: ClippedLq,
     c: f64,
@@ -360,8 +400,12 @@ pub fn compare(
             let mean_rms = |idx: &[usize]| {
                 idx.iter().map(|&i| rms(&run.y[i][skip..])).sum::<f64>() / idx.len().max(1) as f64
             };
-            let tyre0 = model.tyre_front.first().map(|&i| run.y[i][skip..].to_vec());
-            Ok(Row {
+            let tyres: Vec<Vec<f64>> = model
+                .tyre_front
+                .iter()
+                .map(|&i| run.y[i][skip..].to_vec())
+                .collect();
+            let row = Row {
                 controller: name.clone(),
                 cab_iso_rms: rms(acc),
                 cab_iso_max: peak(acc),
@@ -373,39 +417,57 @@ pub fn compare(
                     .map(|&i| peak(&run.y[i][skip..]))
                     .fold(0.0, f64::max),
                 fallbacks,
-                signals: (acc.to_vec(), tyre0.unwrap_or_default()),
-                damper: (run.v[0][skip..].to_vec(), run.u[0][skip..].to_vec()),
-            })
+                signals: (acc.to_vec(), tyres),
+                damper: (
+                    run.v[0][skip..].to_vec(),
+                    run.u[0][skip..].to_vec(),
+                    run.u_des[0][skip..].to_vec(),
+                ),
+            };
+            let metrics = [
+                row.cab_iso_rms,
+                row.cab_iso_max,
+                row.tyre_rms,
+                row.defl_rms,
+                row.defl_max,
+            ];
+            if !metrics.iter().all(|m| m.is_finite()) {
+                return Err(format!(
+                    "{name} on {}: the metrics are not finite (the road or the response \
+                     overflowed)",
+                    model.name
+                ));
+            }
+            Ok(row)
         })
         .collect()
 }
 
-/// The CSV table with Eq. (12) differences against the `passive` row (when present).
+/// The CSV table with Eq. (12) differences against the `passive` row (empty cells when there
+/// is no passive row).
 pub fn table(rows: &[Row]) -> String {
     let passive = rows.iter().find(|r| r.controller == "passive");
     let mut s = String::from(
         "controller,cab_accel_z_iso_rms_m_s2,cab_accel_z_iso_max_m_s2,tyre_force_front_rms_n,susp_defl_front_rms_m,susp_defl_front_max_m,delta_cab_accel_iso_rms_pct,delta_tyre_force_rms_pct,delta_susp_defl_rms_pct,qp_fallbacks\n",
     );
     for r in rows {
-        let (da, dt, dd) = match passive {
-            Some(p) => (
+        let deltas = match passive {
+            Some(p) => format!(
+                "{:.3},{:.3},{:.3}",
                 percentage_difference(r.cab_iso_rms, p.cab_iso_rms),
                 percentage_difference(r.tyre_rms, p.tyre_rms),
-                percentage_difference(r.defl_rms, p.defl_rms),
+                percentage_difference(r.defl_rms, p.defl_rms)
             ),
-            None => (0.0, 0.0, 0.0),
+            None => ",,".to_string(),
         };
         s.push_str(&format!(
-            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.3},{:.3},{:.3},{}\n",
+            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{deltas},{}\n",
             r.controller,
             r.cab_iso_rms,
             r.cab_iso_max,
             r.tyre_rms,
             r.defl_rms,
             r.defl_max,
-            da,
-            dt,
-            dd,
             r.fallbacks
         ));
     }

@@ -94,10 +94,23 @@ pub fn solve_output(
     r: &DMatrix<f64>,
     n: &DMatrix<f64>,
 ) -> Result<Lqr, String> {
+    let (qb, rb, nb) = state_weights(c, d, q, r, n);
+    solve(a, b, &qb, &rb, &nb)
+}
+
+/// The state-form weights of the output-weighted problem: Q̄ = CᵀQC, R̄ = R + DᵀQD + DᵀN + NᵀD,
+/// N̄ = Cᵀ(QD + N).
+pub fn state_weights(
+    c: &DMatrix<f64>,
+    d: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    n: &DMatrix<f64>,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let qb = c.transpose() * q * c;
     let nb = c.transpose() * (q * d + n);
     let rb = r + d.transpose() * q * d + d.transpose() * n + n.transpose() * d;
-    solve(a, b, &qb, &rb, &nb)
+    (qb, rb, nb)
 }
 
 /// Clipped LQ: the active force −K x, realised by each damper within its passivity set. The

@@ -35,7 +35,10 @@ pub struct MpcConfig {
 /// The MPC controller for one or more dampers.
 pub struct Mpc {
     horizon: usize,
+    /// The stacked prediction Y = G x0 + H U (unscaled), kept for checks.
+    h: DMatrix<f64>,
     u_scale: f64,
+    v_limit: f64,
     inputs: usize,
     b: Vec<f64>,
     g: DMatrix<f64>,
@@ -104,6 +107,7 @@ impl Mpc {
         let cost_scale = 1.0 / (p.diagonal().amax() * u_scale * u_scale).max(1e-300);
         let p = p * (u_scale * u_scale * cost_scale);
         let h_q = h.transpose() * &qbar * (2.0 * u_scale * cost_scale);
+        let h_kept = h.clone();
         // Clarabel data: P upper triangle, A = [I; −I], b = [hi; −lo].
         let (mut pi, mut pj, mut pv) = (Vec::new(), Vec::new(), Vec::new());
         for j in 0..nv {
@@ -141,17 +145,25 @@ impl Mpc {
         .map_err(|e| format!("MPC: Clarabel set-up failed: {e:?}"))?;
         Ok(Mpc {
             horizon: n,
+            h: h_kept,
             inputs: nu,
             b: vec![0.0; 2 * nv],
             g,
             h_q,
             u_scale,
+            v_limit: passivity.velocity_limit(),
             solver,
             passivity,
             fallback_c,
             failures: 0,
             previous: None,
         })
+    }
+
+    /// The stacked prediction Y = G x0 + H U over the horizon (outputs of every sample stacked,
+    /// U the forces of every sample stacked): (G, H).
+    pub fn prediction(&self) -> (&DMatrix<f64>, &DMatrix<f64>) {
+        (&self.g, &self.h)
     }
 
     /// Solves one sample from state `x` with the dampers at velocities `v`; the first sample's
@@ -163,9 +175,12 @@ impl Mpc {
         let q = &self.h_q * (&self.g * &x0);
         for (i, &vi) in v.iter().enumerate().take(nu) {
             // The passivity interval at the current velocity nearest to zero force.
-            let (lo, hi) = self
-                .passivity
-                .intervals(vi)
+            let mut iv = self.passivity.intervals(vi);
+            if iv.is_empty() && vi != 0.0 {
+                // Beyond the damper's velocity limit: saturated (as `Passivity::project`).
+                iv = self.passivity.intervals(vi.signum() * self.v_limit);
+            }
+            let (lo, hi) = iv
                 .into_iter()
                 .min_by(|a, b| {
                     a.0.abs()
@@ -227,5 +242,76 @@ impl Controller for Mpc {
                 v.iter().map(|v| self.fallback_c * v).collect()
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::plants::lumped;
+    use crate::control::plants::QuarterTruck;
+    use crate::control::simulate::discretise;
+
+    fn setup(n: usize) -> (Mpc, Discrete, DMatrix<f64>, DMatrix<f64>, MpcConfig) {
+        let model = lumped::quarter(&QuarterTruck::default()).unwrap();
+        let d = discretise(&model.ss, 1e-3);
+        let cfg = MpcConfig {
+            q_y: vec![1.0, 1.0 / 5e3f64.powi(2), 1.0 / 0.05f64.powi(2)],
+            q_u: 0.1 / 20e3f64.powi(2),
+            horizon: n,
+            // Wide: |u| ≤ 10 MN at any velocity, so the bounds stay inactive.
+            passivity: Passivity {
+                u_max: 1e7,
+                v_width: 1e9,
+                v_max: 1e9,
+                p_t: 1.0,
+            },
+            fallback_c: 0.0,
+        };
+        let mpc = Mpc::new(&d, &model.ss.c, &model.ss.d_u, cfg.clone()).unwrap();
+        (mpc, d, model.ss.c.clone(), model.ss.d_u.clone(), cfg)
+    }
+
+    #[test]
+    fn stacked_prediction_equals_a_rollout_of_the_discrete_plant() {
+        let n = 6;
+        let (mpc, d, c, du, _) = setup(n);
+        let x0 = DVector::from_vec(vec![0.004, -0.002, 0.12, -0.3]);
+        let u = DVector::from_fn(n, |k, _| 1e3 * ((k as f64) * 1.7).sin());
+        let pred = &mpc.g * &x0 + &mpc.h * &u;
+        let mut x = x0.clone();
+        for k in 0..n {
+            let uk = DVector::from_element(1, u[k]);
+            x = &d.phi * &x + &d.gamma_u * &uk;
+            let y = &c * &x + &du * &uk;
+            for (i, yi) in y.iter().enumerate() {
+                let p = pred[k * y.len() + i];
+                assert!(
+                    (p - yi).abs() <= 1e-9 * yi.abs().max(1.0),
+                    "k {k} y{i}: {p} vs {yi}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn with_inactive_bounds_the_qp_returns_the_unconstrained_optimum() {
+        // min Uᵀ(HᵀQ̄H + q_u I)U + 2 x0ᵀGᵀQ̄H U  →  U* = −(HᵀQ̄H + q_u I)⁻¹ HᵀQ̄G x0.
+        let n = 10;
+        let (mut mpc, _, _, _, cfg) = setup(n);
+        let x0 = vec![0.01, -0.004, 0.3, -0.5];
+        let ny = cfg.q_y.len();
+        let qbar = DMatrix::from_diagonal(&DVector::from_fn(n * ny, |i, _| cfg.q_y[i % ny]));
+        let h = mpc.h.clone();
+        let p = h.transpose() * &qbar * &h + DMatrix::identity(n, n) * cfg.q_u;
+        let rhs = -(h.transpose() * &qbar * &mpc.g * DVector::from_column_slice(&x0));
+        let u_star = p.lu().solve(&rhs).unwrap();
+        let u = mpc.solve(&x0, &[0.1]).unwrap();
+        assert!(
+            (u[0] - u_star[0]).abs() <= 1e-5 * u_star[0].abs().max(1.0),
+            "{} vs {}",
+            u[0],
+            u_star[0]
+        );
     }
 }

@@ -86,13 +86,37 @@ impl Passivity {
         out
     }
 
-    /// The realisable force nearest to `desired` at velocity `v` (0 when the set is empty).
+    /// The largest |velocity| at which the set is not empty, m/s (found by bisection; beyond
+    /// it Eq. 13 admits no force at all).
+    pub fn velocity_limit(&self) -> f64 {
+        let (mut lo, mut hi) = (0.0, self.v_width.abs() + self.v_max.abs());
+        while !self.intervals(hi).is_empty() && hi < 1e12 {
+            hi *= 2.0;
+        }
+        for _ in 0..60 {
+            let m = 0.5 * (lo + hi);
+            if self.intervals(m).is_empty() {
+                hi = m;
+            } else {
+                lo = m;
+            }
+        }
+        lo
+    }
+
+    /// The realisable force nearest to `desired` at velocity `v`. Beyond the velocity limit,
+    /// where Eq. 13 admits nothing, the damper is taken as saturated: the set at the limit
+    /// velocity (with the sign of `v`) is used instead of dropping the force to zero.
     pub fn project(&self, desired: f64, v: f64) -> f64 {
         if self.contains(desired, v) {
             return desired;
         }
+        let mut iv = self.intervals(v);
+        if iv.is_empty() && v != 0.0 {
+            iv = self.intervals(v.signum() * self.velocity_limit());
+        }
         let mut best = (f64::INFINITY, 0.0);
-        for (lo, hi) in self.intervals(v) {
+        for (lo, hi) in iv {
             let c = desired.clamp(lo, hi);
             let d = (c - desired).abs();
             if d < best.0 {
@@ -143,6 +167,25 @@ mod tests {
             }
         }
         out
+    }
+
+    #[test]
+    fn beyond_the_velocity_limit_the_damper_saturates_instead_of_dropping_to_zero() {
+        let p = Passivity {
+            u_max: 20e3,
+            v_width: 1.99,
+            v_max: 2.0,
+            p_t: 0.0,
+        };
+        let vl = p.velocity_limit();
+        assert!(!p.intervals(0.999 * vl).is_empty() && p.intervals(1.001 * vl).is_empty());
+        let f = p.project(1e6, 1.5 * vl);
+        let at_limit = p.project(1e6, vl);
+        assert!(
+            f > 0.5 * p.u_max && (f - at_limit).abs() < 1e-6 * p.u_max,
+            "{f} {at_limit}"
+        );
+        assert!(p.project(-1e6, -1.5 * vl) < -0.5 * p.u_max);
     }
 
     #[test]

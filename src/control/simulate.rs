@@ -49,6 +49,8 @@ pub struct Run {
     pub u: Vec<Vec<f64>>,
     /// Damper velocities (body − wheel), one vector per damper, m/s.
     pub v: Vec<Vec<f64>>,
+    /// The controller's desired forces (before the passivity projection), per damper, N.
+    pub u_des: Vec<Vec<f64>>,
 }
 
 /// Simulates `steps` steps of the discrete plant `d` (of `ss`) with road velocity inputs
@@ -81,6 +83,7 @@ pub fn simulate(
         y: vec![Vec::with_capacity(steps); ny],
         u: vec![Vec::with_capacity(steps); nd],
         v: vec![Vec::with_capacity(steps); nd],
+        u_des: vec![Vec::with_capacity(steps); nd],
     };
     let mut m = Measurements {
         t: 0.0,
@@ -107,6 +110,7 @@ pub fn simulate(
             u[i] = passivity.project(desired[i], v);
             run.v[i].push(v);
             run.u[i].push(u[i]);
+            run.u_des[i].push(desired[i]);
         }
         w(k, wk.as_mut_slice());
         y.gemv(1.0, &ss.c, &x, 0.0);

@@ -40,7 +40,8 @@ pub struct Axle {
     held: Vec<usize>,
 }
 
-fn wheel_radius(model: &Model, link: usize) -> Result<f64> {
+/// A wheel's radius from its first <collision> cylinder.
+pub fn wheel_radius(model: &Model, link: usize) -> Result<f64> {
     let l = &model.links[link];
     l.collisions
         .iter()
@@ -158,6 +159,8 @@ pub struct Characteristics {
     pub scrub: [f64; 2],
     /// Distance between the contact points, m.
     pub contact_distance: f64,
+    /// Lateral distance between the contact points (left y − right y), m: the track.
+    pub contact_track: f64,
     /// Roll-centre height above the ground (the mean contact-point height), m.
     pub roll_centre_z: f64,
 }
@@ -193,7 +196,9 @@ pub fn toe_camber(p: &Pose, side: f64) -> (f64, f64) {
     )
 }
 
-fn contact_point(p: &Pose, r: f64) -> Vector3<f64> {
+/// The tyre contact point of a wheel of radius `r` at pose `p` (y the spin axis): the lowest point
+/// of the wheel's rim circle.
+pub fn contact_point(p: &Pose, r: f64) -> Vector3<f64> {
     let a = spin_axis(p);
     let down = (-Vector3::z() + a * a.z).normalize();
     p.translation.vector + down * r
@@ -226,6 +231,7 @@ pub fn evaluate_with(
         contacts[i] = contact_point(p, axle.radius[i]);
     }
     c.contact_distance = (contacts[0] - contacts[1]).norm();
+    c.contact_track = contacts[0].y - contacts[1].y;
     if !detail {
         return Ok(c);
     }

@@ -4,6 +4,7 @@
 
 pub mod characteristics;
 pub mod forward;
+pub mod rig;
 pub mod solver;
 pub mod study;
 pub mod sweep;

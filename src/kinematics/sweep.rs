@@ -169,7 +169,7 @@ pub fn sweep_with(
             c.kpi[1],
             c.scrub[0],
             c.scrub[1],
-            c.contact_distance - design.contact_distance,
+            c.contact_track - design.contact_track,
             c.roll_centre_z,
         ];
         match kind {

@@ -5,6 +5,7 @@ pub mod convert;
 mod inputs;
 mod measure;
 pub mod probes;
+pub mod replay;
 mod settings;
 pub mod signal;
 pub mod world;

@@ -54,6 +54,12 @@ pub enum ProbeKind {
         /// Joint index.
         joint: usize,
     },
+    /// World pose of a link frame: position (m) and unit quaternion (w, x, y, z); what
+    /// `poses.csv` records for replay.
+    Pose {
+        /// Link index.
+        link: usize,
+    },
 }
 
 /// A named probe with the axes it reports.
@@ -130,6 +136,10 @@ impl Probe {
                 .map(|c| format!("{}_{c}", self.name))
                 .collect(),
             ProbeKind::ClosureGap { .. } => vec![format!("{}_gap_m", self.name)],
+            ProbeKind::Pose { .. } => ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"]
+                .iter()
+                .map(|c| format!("{}_{c}", self.name))
+                .collect(),
             ProbeKind::ClosureReaction { .. } | ProbeKind::JointReaction { .. } => {
                 ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"]
                     .iter()
@@ -182,6 +192,12 @@ impl Probe {
             ProbeKind::JointReaction { joint } => {
                 let (f, m) = sim.joint_reaction(*joint).unwrap_or_default();
                 out.extend(f.iter().chain(m.iter()));
+            }
+            ProbeKind::Pose { link } => {
+                let p = sim.link_pose(*link);
+                let q = p.rotation.quaternion();
+                out.extend(p.translation.vector.iter());
+                out.extend([q.w, q.i, q.j, q.k]);
             }
         }
     }

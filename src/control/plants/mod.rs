@@ -160,7 +160,11 @@ impl RideModel {
     /// Builds a model by CLI name: `quarter`, `half`, `roll` (rigid axle) or `roll-ifs`.
     pub fn by_name(name: &str) -> Result<RideModel, String> {
         match name {
-            "quarter" => lumped::quarter(&QuarterTruck::default()),
+            // Like the other models: no base damping beside the controllable damper.
+            "quarter" => lumped::quarter(&QuarterTruck {
+                c_s: 0.0,
+                ..Default::default()
+            }),
             "half" => HalfTruck::default().model(),
             "roll" | "roll-rigid" => RollPlane::default().model(RollVariant::RigidAxle),
             "roll-ifs" => RollPlane::default().model(RollVariant::Ifs),

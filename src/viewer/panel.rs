@@ -1,0 +1,184 @@
+//! The egui panel: mode, play/pause/step/speed, the replay time slider, the kinematic sliders
+//! with toe/camber/track change, probe values, the legend and the frame time.
+
+use super::{Mode, View};
+use bevy::prelude::*;
+use bevy_egui::{egui, EguiContexts};
+
+/// Panel state the camera needs.
+#[derive(Resource, Default)]
+pub struct UiState {
+    /// The pointer is over the panel (the camera ignores the mouse).
+    pub pointer_over_panel: bool,
+    /// Hide the frame time (screenshots of a still scene must repeat exactly).
+    pub hide_frame_time: bool,
+}
+
+/// Draws the panel.
+pub fn ui(
+    mut contexts: EguiContexts,
+    mut view: ResMut<View>,
+    mut state: ResMut<UiState>,
+    time: Res<Time>,
+) -> Result {
+    let ctx = contexts.ctx_mut()?;
+    let view = &mut *view;
+    egui::Window::new(format!("truckdyn — {}", view.model.name))
+        .default_pos([10.0, 10.0])
+        .default_width(300.0)
+        .show(ctx, |ui| {
+            ui.horizontal(|ui| {
+                for (m, label, ok) in [
+                    (Mode::Live, "live", view.live.is_some()),
+                    (Mode::Kinematics, "kinematics", view.kin.is_some()),
+                    (Mode::Replay, "replay", view.replay.is_some()),
+                ] {
+                    if ui
+                        .add_enabled(ok, egui::RadioButton::new(view.mode == m, label))
+                        .clicked()
+                    {
+                        view.mode = m;
+                        if let Some(k) = view.kin.as_mut() {
+                            k.solved = None;
+                        }
+                    }
+                }
+            });
+            ui.separator();
+            match view.mode {
+                Mode::Live => live(ui, view),
+                Mode::Kinematics => kinematics(ui, view),
+                Mode::Replay => replay(ui, view),
+            }
+            if let Some(msg) = &view.message {
+                ui.colored_label(egui::Color32::RED, msg);
+            }
+            if !view.probes.is_empty() {
+                egui::CollapsingHeader::new("probes")
+                    .default_open(true)
+                    .show(ui, |ui| {
+                        egui::Grid::new("probes").striped(true).show(ui, |ui| {
+                            for (name, v) in &view.probes {
+                                ui.label(name);
+                                ui.monospace(format!("{v:>12.5e}"));
+                                ui.end_row();
+                            }
+                        });
+                    });
+            }
+            egui::CollapsingHeader::new("legend").show(ui, |ui| {
+                ui.label("axes (ISO 8855): x forward red, y left green, z up blue, 0.5 m");
+                ui.label("yellow: joints; magenta: loop closures (both points, gap line)");
+                ui.label(format!(
+                    "elements: red compression, blue tension, full colour at {:.0} N; \
+                     grey: force unknown",
+                    view.force_scale
+                ));
+                ui.label("mouse: left orbit, right/middle pan, wheel zoom; F: frame");
+            });
+            if !state.hide_frame_time {
+                ui.label(format!(
+                    "frame {:.1} ms ({:.0} fps)",
+                    time.delta_secs_f64() * 1e3,
+                    1.0 / time.delta_secs_f64().max(1e-6)
+                ));
+            }
+        });
+    state.pointer_over_panel = ctx.is_pointer_over_egui() || ctx.egui_wants_pointer_input();
+    Ok(())
+}
+
+fn live(ui: &mut egui::Ui, view: &mut View) {
+    let Some(live) = &view.live else { return };
+    let (ctl, duration, played, busy) = match live.shared.lock() {
+        Ok(s) => (s.control, s.duration, s.played.0, s.busy),
+        Err(_) => return,
+    };
+    let Some(mut ctl) = ctl else { return };
+    ui.label(format!("t = {:.3} s of {duration} s", view.t));
+    ui.horizontal(|ui| {
+        if ui
+            .button(if ctl.playing { "pause" } else { "play" })
+            .clicked()
+        {
+            ctl.playing = !ctl.playing;
+        }
+        if ui.button("step").clicked() {
+            ctl.playing = false;
+            ctl.step_requests += 1;
+        }
+        if ui.button("reset").clicked() {
+            ctl.reset = true;
+        }
+    });
+    ui.add(egui::Slider::new(&mut ctl.speed, 0.05..=4.0).text("speed (× real time)"));
+    if played > 0.0 {
+        ui.label(format!(
+            "physics: {:.0}x faster than real time",
+            played / busy.max(1e-9)
+        ));
+    }
+    live.control(|c| {
+        c.playing = ctl.playing;
+        c.speed = ctl.speed;
+        c.step_requests = c.step_requests.max(ctl.step_requests);
+        c.reset |= ctl.reset;
+    });
+}
+
+fn kinematics(ui: &mut egui::Ui, view: &mut View) {
+    let Some(k) = view.kin.as_mut() else { return };
+    let two = k.rig.wheels.len() == 2;
+    ui.add(egui::Slider::new(&mut k.sliders.travel_m, -0.15..=0.15).text("wheel travel [m]"));
+    ui.add_enabled(
+        two,
+        egui::Slider::new(&mut k.sliders.roll_deg, -6.0..=6.0).text("roll [deg]"),
+    );
+    ui.add_enabled(
+        k.rig.rack.is_some(),
+        egui::Slider::new(&mut k.sliders.rack_m, -0.12..=0.12).text("rack [m]"),
+    );
+    if ui.button("design position").clicked() {
+        k.sliders = Default::default();
+    }
+    if let Some(r) = &k.readout {
+        egui::Grid::new("readout").show(ui, |ui| {
+            let names = if two {
+                vec!["left", "right"]
+            } else {
+                vec!["wheel"]
+            };
+            for (i, n) in names.iter().enumerate() {
+                ui.label(format!("toe {n}"));
+                ui.monospace(format!("{:+.3} deg", r.toe_deg[i]));
+                ui.end_row();
+                ui.label(format!("camber {n}"));
+                ui.monospace(format!("{:+.3} deg", r.camber_deg[i]));
+                ui.end_row();
+            }
+            ui.label("track change");
+            ui.monospace(format!("{:+.2} mm", r.track_change_m * 1e3));
+            ui.end_row();
+        });
+    }
+    if let Some(e) = &k.error {
+        ui.colored_label(egui::Color32::RED, e);
+    }
+}
+
+fn replay(ui: &mut egui::Ui, view: &mut View) {
+    let Some(r) = view.replay.as_mut() else {
+        return;
+    };
+    let (t0, t1) = r.poses.span();
+    ui.horizontal(|ui| {
+        if ui
+            .button(if r.playing { "pause" } else { "play" })
+            .clicked()
+        {
+            r.playing = !r.playing;
+        }
+    });
+    ui.add(egui::Slider::new(&mut r.t, t0..=t1).text("t [s]"));
+    ui.add(egui::Slider::new(&mut r.speed, 0.05..=4.0).text("speed (× real time)"));
+}

@@ -1,0 +1,294 @@
+//! The live simulation: the scene's Rapier world stepped on its own thread at its fixed step,
+//! paced to wall-clock time × speed, independent of the frame rate. The render loop only reads
+//! the latest [`Snapshot`]; a slow renderer never slows the physics down.
+
+use crate::model::Pose;
+use crate::scene::Scene;
+use crate::sim::probes::Probe;
+use crate::sim::Simulation;
+use nalgebra::Vector3;
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+/// A force element drawn as a line between its attachment points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementLine {
+    /// World point on body A, m.
+    pub a: Vector3<f64>,
+    /// World point on body B, m.
+    pub b: Vector3<f64>,
+    /// Force along the line, N, positive in compression (pushing the points apart); `None`
+    /// when unknown (kinematics mode).
+    pub force: Option<f64>,
+}
+
+/// What the renderer shows of one instant.
+#[derive(Debug, Clone, Default)]
+pub struct Snapshot {
+    /// Time, s.
+    pub t: f64,
+    /// World pose of every link.
+    pub poses: Vec<Pose>,
+    /// Force elements.
+    pub lines: Vec<ElementLine>,
+    /// Loop closures: world points on body A and body B.
+    pub closures: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// Probe columns and values.
+    pub probes: Vec<(String, f64)>,
+}
+
+impl Snapshot {
+    /// The state of a simulation with the probe row `row` (values of `columns`).
+    pub fn of(sim: &Simulation, columns: &[String], row: &[f64]) -> Snapshot {
+        let m = &sim.model;
+        Snapshot {
+            t: sim.time(),
+            poses: (0..m.links.len()).map(|l| sim.link_pose(l)).collect(),
+            lines: m
+                .elements
+                .iter()
+                .enumerate()
+                .map(|(e, spec)| {
+                    let a = sim.attachment_state(&spec.a).pose.translation.vector;
+                    let b = sim.attachment_state(&spec.b).pose.translation.vector;
+                    let f = sim.element_wrench(e).force;
+                    let d = b - a;
+                    let force = if d.norm() > 1e-9 {
+                        f.dot(&d) / d.norm()
+                    } else {
+                        f.norm()
+                    };
+                    ElementLine {
+                        a,
+                        b,
+                        force: Some(force),
+                    }
+                })
+                .collect(),
+            closures: m
+                .closures
+                .iter()
+                .map(|c| {
+                    (
+                        sim.point_state(c.body_a, &c.p_a).0,
+                        sim.point_state(c.body_b, &c.p_b).0,
+                    )
+                })
+                .collect(),
+            probes: columns.iter().cloned().zip(row.iter().copied()).collect(),
+        }
+    }
+}
+
+/// Commands from the panel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Control {
+    /// Running.
+    pub playing: bool,
+    /// Simulated seconds per wall-clock second.
+    pub speed: f64,
+    /// Single steps requested while paused.
+    pub step_requests: u32,
+    /// Rebuild the world at t = 0.
+    pub reset: bool,
+    /// Stop the thread.
+    pub quit: bool,
+}
+
+/// Shared between the physics thread and the viewer.
+#[derive(Debug, Default)]
+pub struct Shared {
+    /// Commands.
+    pub control: Option<Control>,
+    /// The latest state.
+    pub snapshot: Option<Snapshot>,
+    /// A failure (divergence, build error); the thread pauses.
+    pub error: Option<String>,
+    /// Simulated time and the wall-clock time spent playing, s (the real-time factor).
+    pub played: (f64, f64),
+    /// Wall time spent inside `step`, s.
+    pub busy: f64,
+    /// The scene's duration, s (playback stops there).
+    pub duration: f64,
+    /// Times the physics fell behind wall-clock time by more than 0.25 s and skipped ahead.
+    pub lag_events: u32,
+}
+
+/// The running physics thread.
+pub struct Live {
+    /// Shared state.
+    pub shared: Arc<Mutex<Shared>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Live {
+    /// Starts the thread on `scene`.
+    pub fn start(scene: Scene, playing: bool, speed: f64) -> Live {
+        let shared = Arc::new(Mutex::new(Shared {
+            control: Some(Control {
+                playing,
+                speed,
+                step_requests: 0,
+                reset: false,
+                quit: false,
+            }),
+            duration: scene.spec.run.duration_s,
+            ..Default::default()
+        }));
+        let s2 = shared.clone();
+        let thread = std::thread::Builder::new()
+            .name("truckdyn-physics".into())
+            .spawn(move || physics_loop(scene, s2))
+            .ok();
+        Live { shared, thread }
+    }
+
+    /// Applies `f` to the commands.
+    pub fn control(&self, f: impl FnOnce(&mut Control)) {
+        if let Ok(mut s) = self.shared.lock() {
+            if let Some(c) = s.control.as_mut() {
+                f(c)
+            }
+        }
+    }
+}
+
+impl Drop for Live {
+    fn drop(&mut self) {
+        self.control(|c| c.quit = true);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+fn build(scene: &Scene) -> Result<(Simulation, Vec<Probe>, Vec<String>, Vec<f64>), String> {
+    let (sim, mut probes) = scene.build().map_err(|e| e.to_string())?;
+    let columns: Vec<String> = probes.iter().flat_map(|p| p.columns(&sim)).collect();
+    let mut row = Vec::with_capacity(columns.len());
+    for p in probes.iter_mut() {
+        p.sample(&sim, &mut row);
+    }
+    Ok((sim, probes, columns, row))
+}
+
+fn physics_loop(scene: Scene, shared: Arc<Mutex<Shared>>) {
+    let fail = |shared: &Arc<Mutex<Shared>>, e: String| {
+        if let Ok(mut s) = shared.lock() {
+            s.error = Some(e);
+            if let Some(c) = s.control.as_mut() {
+                c.playing = false;
+            }
+        }
+    };
+    let (mut sim, mut probes, mut columns, mut row) = match build(&scene) {
+        Ok(x) => x,
+        Err(e) => return fail(&shared, e),
+    };
+    let duration = scene.spec.run.duration_s;
+    let dt = sim.settings.dt;
+    // The wall-clock anchor of the current play period: (instant, sim time, speed).
+    let mut anchor: Option<(Instant, f64, f64)> = None;
+    let mut publish = true;
+    loop {
+        let Some(ctl) = shared.lock().ok().and_then(|mut s| {
+            let c = s.control?;
+            if let Some(cm) = s.control.as_mut() {
+                cm.step_requests = 0;
+                cm.reset = false;
+            }
+            Some(c)
+        }) else {
+            return;
+        };
+        if ctl.quit {
+            return;
+        }
+        if ctl.reset {
+            match build(&scene) {
+                Ok(x) => (sim, probes, columns, row) = x,
+                Err(e) => return fail(&shared, e),
+            }
+            anchor = None;
+            publish = true;
+            if let Ok(mut s) = shared.lock() {
+                s.error = None;
+            }
+        }
+        let mut todo = ctl.step_requests as u64;
+        if ctl.playing {
+            let now = Instant::now();
+            let (w0, t0, sp) = *anchor.get_or_insert((now, sim.time(), ctl.speed));
+            if sp != ctl.speed {
+                anchor = Some((now, sim.time(), ctl.speed));
+            }
+            let target = t0 + sp * (now - w0).as_secs_f64();
+            let behind = target - sim.time();
+            if behind > 0.25 * sp.max(1.0) {
+                // Cannot keep up: skip ahead in wall time instead of accumulating lag.
+                anchor = Some((now, sim.time(), ctl.speed));
+                if let Ok(mut s) = shared.lock() {
+                    s.lag_events += 1;
+                }
+            }
+            todo += (behind.max(0.0) / dt).floor() as u64;
+        } else {
+            anchor = None;
+        }
+        let started = Instant::now();
+        let t_before = sim.time();
+        let mut stepped = 0u64;
+        while stepped < todo {
+            if sim.time() >= duration - 0.5 * dt {
+                // End of the scene: stop.
+                if let Ok(mut s) = shared.lock() {
+                    if let Some(c) = s.control.as_mut() {
+                        c.playing = false;
+                    }
+                }
+                anchor = None;
+                break;
+            }
+            if let Err(e) = sim.step() {
+                fail(&shared, e.to_string());
+                break;
+            }
+            row.clear();
+            for p in probes.iter_mut() {
+                p.sample(&sim, &mut row);
+            }
+            if let Some(i) = row.iter().position(|v| !v.is_finite()) {
+                fail(
+                    &shared,
+                    format!(
+                        "t = {:.4} s: probe column `{}` is not finite (diverged)",
+                        sim.time(),
+                        columns[i]
+                    ),
+                );
+                break;
+            }
+            stepped += 1;
+            publish = true;
+            if started.elapsed() > Duration::from_millis(30) {
+                break;
+            }
+        }
+        let busy = started.elapsed().as_secs_f64();
+        if publish {
+            let snap = Snapshot::of(&sim, &columns, &row);
+            if let Ok(mut s) = shared.lock() {
+                s.snapshot = Some(snap);
+                if ctl.playing {
+                    s.played.0 += sim.time() - t_before;
+                }
+                s.busy += busy;
+            }
+            publish = false;
+        }
+        if stepped == 0 {
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+}

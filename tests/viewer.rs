@@ -1,0 +1,207 @@
+//! The Bevy viewer rendered headless (cargo feature `viewer`; run under `xvfb-run` with Mesa's
+//! software Vulkan driver, see README): screenshots of the shipped scenes are not blank, the
+//! linkage moves between two kinematic slider positions, a recorded run replays, and bad input
+//! exits with code 2 before any window opens.
+#![cfg(feature = "viewer")]
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn truckdyn(args: &[&str], runtime: &Path) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_truckdyn"));
+    c.args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("XDG_RUNTIME_DIR", runtime);
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        // Mesa's lavapipe is a Vulkan driver; the GL path has no present modes under Xvfb.
+        c.env("WGPU_BACKEND", "vulkan");
+    }
+    c.output().expect("run truckdyn")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn need_display() {
+    assert!(
+        std::env::var_os("DISPLAY").is_some() || std::env::var_os("WAYLAND_DISPLAY").is_some(),
+        "the viewer tests draw into a window: run them under `xvfb-run -a` (see README)"
+    );
+}
+
+/// RGB pixels of a PNG.
+fn pixels(path: &Path) -> (u32, u32, Vec<[u8; 3]>) {
+    let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut rd = dec.read_info().unwrap();
+    let mut buf = vec![0; rd.output_buffer_size()];
+    let info = rd.next_frame(&mut buf).unwrap();
+    let ch = info.color_type.samples();
+    let px = buf[..info.buffer_size()]
+        .chunks(ch)
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
+    (info.width, info.height, px)
+}
+
+/// Not blank: many distinct colours and a spread of brightness.
+fn assert_not_blank(path: &Path) {
+    let (w, h, px) = pixels(path);
+    assert_eq!((w, h), (640, 400), "{}", path.display());
+    let mut colours: Vec<[u8; 3]> = px.iter().step_by(7).copied().collect();
+    colours.sort();
+    colours.dedup();
+    let lum: Vec<f64> = px
+        .iter()
+        .map(|p| (p[0] as f64 + p[1] as f64 + p[2] as f64) / 3.0)
+        .collect();
+    let mean = lum.iter().sum::<f64>() / lum.len() as f64;
+    let sd = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f64>() / lum.len() as f64).sqrt();
+    assert!(
+        colours.len() > 50 && sd > 5.0,
+        "{} looks blank: {} colours, brightness sd {sd:.1}",
+        path.display(),
+        colours.len()
+    );
+}
+
+fn shot(args: &[&str], file: &Path, runtime: &Path) {
+    let mut all: Vec<&str> = args.to_vec();
+    let f = file.to_str().unwrap();
+    all.extend([
+        "--frames",
+        "6",
+        "--screenshot",
+        f,
+        "--width",
+        "640",
+        "--height",
+        "400",
+    ]);
+    let o = truckdyn(&all, runtime);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "view {args:?}: {}\n{}",
+        text(&o.stderr),
+        text(&o.stdout)
+    );
+    assert!(file.exists(), "{}", text(&o.stderr));
+}
+
+#[test]
+fn kinematic_sliders_move_the_double_wishbone() {
+    need_display();
+    let dir = tempfile::tempdir().unwrap();
+    let (up, down) = (dir.path().join("up.png"), dir.path().join("down.png"));
+    let scene = [
+        "view",
+        "scenes/double_wishbone_droop.toml",
+        "--mode",
+        "kinematics",
+    ];
+    shot(
+        &[&scene[..], &["--travel", "0.09"]].concat(),
+        &up,
+        dir.path(),
+    );
+    shot(
+        &[&scene[..], &["--travel", "-0.09", "--rack", "0.03"]].concat(),
+        &down,
+        dir.path(),
+    );
+    assert_not_blank(&up);
+    assert_not_blank(&down);
+    // Same camera (framed on the design pose): only the moving links change pixels — a visible
+    // part of the picture, not all of it.
+    let (_, _, a) = pixels(&up);
+    let (_, _, b) = pixels(&down);
+    let differ = a
+        .iter()
+        .zip(&b)
+        .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
+        .count() as f64
+        / a.len() as f64;
+    assert!(
+        differ > 0.005 && differ < 0.6,
+        "{:.2} % of the pixels differ",
+        differ * 100.0
+    );
+}
+
+#[test]
+fn live_quarter_car_and_a_replay_render() {
+    need_display();
+    let dir = tempfile::tempdir().unwrap();
+    let live = dir.path().join("live.png");
+    shot(&["view", "scenes/quarter_car_sine.toml"], &live, dir.path());
+    assert_not_blank(&live);
+    // Record the double wishbone, then replay it paused at its start.
+    let out = dir.path().join("run");
+    let o = truckdyn(
+        &[
+            "run",
+            "scenes/double_wishbone_droop.toml",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        dir.path(),
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let replay = dir.path().join("replay.png");
+    shot(
+        &[
+            "view",
+            "scenes/double_wishbone_droop.toml",
+            "--replay",
+            out.to_str().unwrap(),
+            "--paused",
+        ],
+        &replay,
+        dir.path(),
+    );
+    assert_not_blank(&replay);
+}
+
+#[test]
+fn bad_viewer_input_exits_with_code_2_before_a_window_opens() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, want) in [
+        (
+            vec!["view", "--urdf", "urdf/nonexistent.urdf"],
+            "nonexistent.urdf",
+        ),
+        (
+            vec![
+                "view",
+                "scenes/quarter_car_sine.toml",
+                "--mode",
+                "kinematics",
+            ],
+            "kinematics mode needs wheel links",
+        ),
+        (
+            vec![
+                "view",
+                "scenes/double_wishbone_droop.toml",
+                "--mode",
+                "kinematics",
+                "--roll",
+                "2",
+            ],
+            "--roll needs two wheels",
+        ),
+        (
+            vec!["view", "scenes/double_wishbone_droop.toml", "--frames", "3"],
+            "--screenshot FILE and --frames N go together",
+        ),
+    ] {
+        let o = truckdyn(&args, dir.path());
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        assert!(
+            text(&o.stderr).contains(want),
+            "{args:?}: {}",
+            text(&o.stderr)
+        );
+    }
+}
