@@ -35,41 +35,75 @@ impl Passivity {
     /// With s = u/u_max, a = v_max/v_width and b = v/v_width the set is f(s) ≤ 0 for the
     /// depressed quartic f(s) = s⁴ + (a² − 1) s² − 2ab s + b² − p_t². Its extrema are the real
     /// roots of the cubic f'(s) = 0 (closed form); f is monotone between them, so each sign
-    /// change is bracketed and bisected — exact to rounding, a few hundred nanoseconds.
+    /// change is bracketed and found by safeguarded Newton — exact to rounding, allocation-free
+    /// (a quartic with a positive leading term is ≤ 0 on at most two intervals).
     pub fn intervals(&self, v: f64) -> Vec<(f64, f64)> {
+        let (iv, n) = self.intervals_fixed(v);
+        iv[..n].to_vec()
+    }
+
+    fn intervals_fixed(&self, v: f64) -> ([(f64, f64); 2], usize) {
         let a = self.v_max / self.v_width;
         let b = v / self.v_width;
         let p2 = self.p_t * self.p_t;
+        let (c2, c1, c0) = (a * a - 1.0, -2.0 * a * b, b * b - p2);
         let f = |s: f64| {
             let s2 = s * s;
-            s2 * s2 + (a * a - 1.0) * s2 - 2.0 * a * b * s + b * b - p2
+            s2 * s2 + c2 * s2 + c1 * s + c0
         };
+        let df = |s: f64| 4.0 * s * s * s + 2.0 * c2 * s + c1;
         // f > 0 beyond |s| = sqrt(1/2 + sqrt(1/4 + p_t²)) (the margin's quartic bound).
         let s_lim = (0.5 + (0.25 + p2).sqrt()).sqrt() * 1.0001;
-        let mut pts = vec![-s_lim];
-        let mut crit = depressed_cubic_roots(0.5 * (a * a - 1.0), -0.5 * a * b);
-        crit.sort_by(f64::total_cmp);
-        pts.extend(crit.into_iter().filter(|c| c.abs() < s_lim));
-        pts.push(s_lim);
+        let (mut crit, nc) = depressed_cubic_roots(0.5 * c2, 0.25 * c1);
+        crit[..nc].sort_by(f64::total_cmp);
+        let mut pts = [0.0; 5];
+        let mut np = 0;
+        pts[np] = -s_lim;
+        np += 1;
+        for &c in crit[..nc].iter().filter(|c| c.abs() < s_lim) {
+            pts[np] = c;
+            np += 1;
+        }
+        pts[np] = s_lim;
+        np += 1;
         let feasible = |s: f64| f(s) <= 0.0;
-        let mut out = Vec::new();
+        let mut out = [(0.0, 0.0); 2];
+        let mut n = 0;
+        let mut push = |lo: f64, hi: f64| {
+            if n < 2 {
+                out[n] = (lo * self.u_max, hi * self.u_max);
+                n += 1;
+            }
+        };
         let mut start = feasible(-s_lim).then_some(-s_lim);
-        for w in pts.windows(2) {
+        for w in pts[..np].windows(2) {
             let (p0, p1) = (w[0], w[1]);
             let (in0, in1) = (feasible(p0), feasible(p1));
             if in0 == in1 {
                 continue;
             }
+            // Bracket [lo, hi] with feasible(lo) == in0, feasible(hi) == in1.
             let (mut lo, mut hi) = (p0, p1);
-            for _ in 0..64 {
-                let m = 0.5 * (lo + hi);
-                if m <= lo || m >= hi {
+            let mut x = 0.5 * (lo + hi);
+            for _ in 0..100 {
+                let fx = f(x);
+                if (fx <= 0.0) == in0 {
+                    lo = x;
+                } else {
+                    hi = x;
+                }
+                if hi - lo <= 4.0 * f64::EPSILON * x.abs().max(1e-3) {
                     break;
                 }
-                if feasible(m) == in0 {
-                    lo = m;
+                let d = df(x);
+                let newton = x - fx / d;
+                x = if d != 0.0 && newton > lo && newton < hi {
+                    newton
                 } else {
-                    hi = m;
+                    0.5 * (lo + hi)
+                };
+                if x <= lo || x >= hi {
+                    break;
                 }
             }
             // The boundary point on the feasible side.
@@ -77,13 +111,13 @@ impl Passivity {
             if in1 {
                 start = Some(root);
             } else if let Some(s0) = start.take() {
-                out.push((s0 * self.u_max, root * self.u_max));
+                push(s0, root);
             }
         }
         if let Some(s0) = start {
-            out.push((s0 * self.u_max, s_lim * self.u_max));
+            push(s0, s_lim);
         }
-        out
+        (out, n)
     }
 
     /// The largest |velocity| at which the set is not empty, m/s (found by bisection; beyond
@@ -111,12 +145,12 @@ impl Passivity {
         if self.contains(desired, v) {
             return desired;
         }
-        let mut iv = self.intervals(v);
-        if iv.is_empty() && v != 0.0 {
-            iv = self.intervals(v.signum() * self.velocity_limit());
+        let (mut iv, mut n) = self.intervals_fixed(v);
+        if n == 0 && v != 0.0 {
+            (iv, n) = self.intervals_fixed(v.signum() * self.velocity_limit());
         }
         let mut best = (f64::INFINITY, 0.0);
-        for (lo, hi) in iv {
+        for &(lo, hi) in &iv[..n] {
             let c = desired.clamp(lo, hi);
             let d = (c - desired).abs();
             if d < best.0 {
@@ -127,20 +161,20 @@ impl Passivity {
     }
 }
 
-/// Real roots of s³ + p s + q = 0 (Cardano's formula or the trigonometric form).
-fn depressed_cubic_roots(p: f64, q: f64) -> Vec<f64> {
+/// Real roots of s³ + p s + q = 0 (Cardano's formula or the trigonometric form) and their
+/// count.
+fn depressed_cubic_roots(p: f64, q: f64) -> ([f64; 3], usize) {
     let disc = 0.25 * q * q + p * p * p / 27.0;
     if disc > 0.0 {
         let r = disc.sqrt();
-        vec![(-0.5 * q + r).cbrt() + (-0.5 * q - r).cbrt()]
+        ([(-0.5 * q + r).cbrt() + (-0.5 * q - r).cbrt(), 0.0, 0.0], 1)
     } else if p == 0.0 {
-        vec![0.0]
+        ([0.0; 3], 1)
     } else {
         let m = 2.0 * (-p / 3.0).sqrt();
         let theta = ((1.5 * q / p) * (-3.0 / p).sqrt()).clamp(-1.0, 1.0).acos() / 3.0;
-        (0..3)
-            .map(|k| m * (theta - std::f64::consts::TAU * k as f64 / 3.0).cos())
-            .collect()
+        let r = |k: f64| m * (theta - std::f64::consts::TAU * k / 3.0).cos();
+        ([r(0.0), r(1.0), r(2.0)], 3)
     }
 }
 

@@ -163,7 +163,10 @@ impl Drop for Live {
     }
 }
 
-fn build(scene: &Scene) -> Result<(Simulation, Vec<Probe>, Vec<String>, Vec<f64>), String> {
+/// A built world: the simulation, its probes, their column names and the latest probe row.
+type World = (Simulation, Vec<Probe>, Vec<String>, Vec<f64>);
+
+fn build(scene: &Scene) -> Result<World, String> {
     let (sim, mut probes) = scene.build().map_err(|e| e.to_string())?;
     let columns: Vec<String> = probes.iter().flat_map(|p| p.columns(&sim)).collect();
     let mut row = Vec::with_capacity(columns.len());
