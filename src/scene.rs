@@ -426,7 +426,8 @@ impl Scene {
 
     /// [`Scene::run`], also recording every link's world pose at the output times (what
     /// `truckdyn view --replay` plays back): (probe table, pose table with columns
-    /// `t_s, <link>_x_m, <link>_y_m, <link>_z_m, <link>_qw, <link>_qx, <link>_qy, <link>_qz`).
+    /// `t_s, <link>_x_m, <link>_y_m, <link>_z_m, <link>_qw, <link>_qx, <link>_qy, <link>_qz`
+    /// for every link, then `<element>_line_force_n` for every force element).
     pub fn run_with_poses(&self, progress: &mut dyn FnMut(f64)) -> Result<(Recorder, Recorder)> {
         let (mut sim, mut probes) = self.build()?;
         let n_probe = probes.len();
@@ -436,6 +437,13 @@ impl Scene {
                 .iter()
                 .enumerate()
                 .map(|(i, l)| Probe::new(&l.name, ProbeKind::Pose { link: i })),
+        );
+        probes.extend(
+            self.model
+                .elements
+                .iter()
+                .enumerate()
+                .map(|(i, e)| Probe::new(&e.name, ProbeKind::LineForce { element: i })),
         );
         let all = run_simulation(
             &mut sim,

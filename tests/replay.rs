@@ -11,7 +11,10 @@ fn poses_csv_round_trips_and_agrees_with_the_position_probe() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let scene = Scene::load(&root.join("scenes/double_wishbone_droop.toml")).unwrap();
     let (probes, poses) = scene.run_with_poses(&mut |_| {}).unwrap();
-    assert_eq!(poses.columns.len(), 1 + 7 * scene.model.links.len());
+    assert_eq!(
+        poses.columns.len(),
+        1 + 7 * scene.model.links.len() + scene.model.elements.len()
+    );
     assert_eq!(poses.rows.len(), probes.rows.len());
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("poses.csv");
@@ -35,6 +38,26 @@ fn poses_csv_round_trips_and_agrees_with_the_position_probe() {
             t[k],
             p.translation.z,
             z[k]
+        );
+    }
+    // Rotations: the recorded quaternion is the link's (unit, so the replay needs no repair),
+    // and the spring-damper's recorded line force equals its own force output (the element's
+    // channel vs the wrench projected on the attachment line: two different paths).
+    let f_probe = probes.column("coilover_force_n").unwrap();
+    let e = scene.model.element_index("coilover_left").unwrap();
+    for k in (0..t.len()).step_by(50) {
+        let q = track.pose(wheel, t[k]).unwrap().rotation;
+        assert!(
+            (q.quaternion().norm() - 1.0).abs() < 1e-9,
+            "{q:?} {}",
+            q.quaternion().norm()
+        );
+        let f = track.force(e, t[k]).unwrap();
+        assert!(
+            (f - f_probe[k]).abs() < 1e-6 * f_probe[k].abs().max(1.0),
+            "t {}: line force {f} vs element force {}",
+            t[k],
+            f_probe[k]
         );
     }
     // Between samples the position is interpolated linearly.

@@ -7,16 +7,28 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
+/// Runs the binary; a run longer than 4 minutes is killed and fails the test (no CI hang).
 fn truckdyn(args: &[&str], runtime: &Path) -> Output {
     let mut c = Command::new(env!("CARGO_BIN_EXE_truckdyn"));
     c.args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("XDG_RUNTIME_DIR", runtime);
+        .env("XDG_RUNTIME_DIR", runtime)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped());
     if std::env::var_os("WGPU_BACKEND").is_none() {
         // Mesa's lavapipe is a Vulkan driver; the GL path has no present modes under Xvfb.
         c.env("WGPU_BACKEND", "vulkan");
     }
-    c.output().expect("run truckdyn")
+    let mut child = c.spawn().expect("run truckdyn");
+    let start = std::time::Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed().as_secs() > 240 {
+            let _ = child.kill();
+            panic!("truckdyn {args:?} ran longer than 240 s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    child.wait_with_output().expect("output")
 }
 
 fn text(b: &[u8]) -> String {
@@ -112,21 +124,25 @@ fn kinematic_sliders_move_the_double_wishbone() {
     );
     assert_not_blank(&up);
     assert_not_blank(&down);
-    // Same camera (framed on the design pose): only the moving links change pixels — a visible
-    // part of the picture, not all of it.
-    let (_, _, a) = pixels(&up);
-    let (_, _, b) = pixels(&down);
-    let differ = a
-        .iter()
-        .zip(&b)
-        .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
-        .count() as f64
-        / a.len() as f64;
+    // Same camera (framed on the design pose), no panel: only the moving links change pixels —
+    // a visible part of the picture, while the chassis, the ground and the axes stay.
+    let differ = differing(&up, &down);
     assert!(
-        differ > 0.005 && differ < 0.6,
+        differ > 0.003 && differ < 0.25,
         "{:.2} % of the pixels differ",
         differ * 100.0
     );
+}
+
+/// The fraction of pixels that differ clearly between two images of the same size.
+fn differing(a: &Path, b: &Path) -> f64 {
+    let (_, _, a) = pixels(a);
+    let (_, _, b) = pixels(b);
+    a.iter()
+        .zip(&b)
+        .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 24))
+        .count() as f64
+        / a.len() as f64
 }
 
 #[test]
@@ -148,19 +164,30 @@ fn live_quarter_car_and_a_replay_render() {
         dir.path(),
     );
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-    let replay = dir.path().join("replay.png");
-    shot(
-        &[
-            "view",
-            "scenes/double_wishbone_droop.toml",
-            "--replay",
-            out.to_str().unwrap(),
-            "--paused",
-        ],
-        &replay,
-        dir.path(),
+    // The corner sags into its coil-over: the replay at 1.5 s differs from the one at 0 s.
+    let (start, later) = (dir.path().join("r0.png"), dir.path().join("r1.png"));
+    for (time, file) in [("0", &start), ("1.5", &later)] {
+        shot(
+            &[
+                "view",
+                "scenes/double_wishbone_droop.toml",
+                "--replay",
+                out.to_str().unwrap(),
+                "--paused",
+                "--time",
+                time,
+            ],
+            file,
+            dir.path(),
+        );
+        assert_not_blank(file);
+    }
+    let differ = differing(&start, &later);
+    assert!(
+        differ > 0.003 && differ < 0.25,
+        "replay: {:.2} % of the pixels differ",
+        differ * 100.0
     );
-    assert_not_blank(&replay);
 }
 
 #[test]
@@ -194,6 +221,41 @@ fn bad_viewer_input_exits_with_code_2_before_a_window_opens() {
         (
             vec!["view", "scenes/double_wishbone_droop.toml", "--frames", "3"],
             "--screenshot FILE and --frames N go together",
+        ),
+        (
+            vec!["view", "scenes/double_wishbone_droop.toml", "--speed", "10"],
+            "--speed = 10 must be in [0.05, 4]",
+        ),
+        (
+            vec![
+                "view",
+                "scenes/double_wishbone_droop.toml",
+                "--mode",
+                "kinematics",
+                "--travel",
+                "0.25",
+            ],
+            "--travel = 0.25 must be within ±0.2",
+        ),
+        (
+            vec![
+                "view",
+                "scenes/double_wishbone_droop.toml",
+                "--set",
+                "track=2",
+            ],
+            "--urdf",
+        ),
+        (
+            vec![
+                "view",
+                "scenes/double_wishbone_droop.toml",
+                "--screenshot",
+                "/nonexistent/x.png",
+                "--frames",
+                "2",
+            ],
+            "does not exist",
         ),
     ] {
         let o = truckdyn(&args, dir.path());

@@ -13,7 +13,8 @@ pub struct ViewArgs {
     /// A model file (.urdf or .urdf.xacro) to view without a scene (kinematics mode).
     #[arg(long, conflicts_with = "scene")]
     pub urdf: Option<PathBuf>,
-    /// Override a xacro property of the --urdf model: --set name=value (repeatable; SI units).
+    /// Override a xacro property of the --urdf model: --set name=value (repeatable; SI units;
+    /// a scene has its own [set]).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<Override>,
     /// Start mode: live (simulate the scene), kinematics (sliders through the exact solver) or
@@ -24,13 +25,13 @@ pub struct ViewArgs {
     /// Folder of a recorded run (`truckdyn run` output: poses.csv, timeseries.csv) to replay.
     #[arg(long)]
     pub replay: Option<PathBuf>,
-    /// Kinematics: initial wheel travel, m (jounce positive).
+    /// Kinematics: initial wheel travel, m (jounce positive; within ±0.2).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub travel: f64,
-    /// Kinematics: initial chassis roll, deg (left side up positive).
+    /// Kinematics: initial chassis roll, deg (left side up positive; within ±8).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub roll: f64,
-    /// Kinematics: initial rack displacement, m.
+    /// Kinematics: initial rack displacement, m (within ±0.15).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub rack: f64,
     /// Kinematics: wheel links LEFT[,RIGHT] (default wheel_left,wheel_right where present).
@@ -39,12 +40,18 @@ pub struct ViewArgs {
     /// Kinematics: the rack joint (default `rack` where present).
     #[arg(long = "rack-joint")]
     pub rack_joint: Option<String>,
-    /// Playback speed of the live simulation or the replay (1 = real time).
+    /// Playback speed of the live simulation or the replay (1 = real time; 0.05 to 4).
     #[arg(long, default_value_t = 1.0)]
     pub speed: f64,
     /// Start paused.
     #[arg(long)]
     pub paused: bool,
+    /// Replay: start at this time, s.
+    #[arg(long)]
+    pub time: Option<f64>,
+    /// Hide the panel (clean screenshots).
+    #[arg(long)]
+    pub hide_panel: bool,
     /// Render this many frames, write the window to --screenshot (PNG) and exit.
     #[arg(long, default_value_t = 0)]
     pub frames: u32,
@@ -67,20 +74,53 @@ impl ViewArgs {
                 "view: give a scene file or --urdf FILE".into(),
             ));
         }
-        for (flag, v) in [
-            ("--travel", self.travel),
-            ("--roll", self.roll),
-            ("--rack", self.rack),
+        if !self.set.is_empty() && self.urdf.is_none() {
+            return Err(Error::Input(
+                "--set applies to an --urdf model; a scene sets its properties in [set]".into(),
+            ));
+        }
+        // The panel's slider ranges (wheel travel m, roll deg, rack m).
+        let (t, r, q) = (0.2, 8.0, 0.15);
+        for (flag, v, lim) in [
+            ("--travel", self.travel, t),
+            ("--roll", self.roll, r),
+            ("--rack", self.rack, q),
         ] {
-            if !v.is_finite() {
-                return Err(Error::Input(format!("{flag} = {v} must be finite")));
+            if !(v.abs() <= lim) {
+                return Err(Error::Input(format!(
+                    "{flag} = {v} must be within ±{lim} (the slider's range)"
+                )));
             }
         }
-        if !(self.speed > 0.0 && self.speed <= 100.0) {
+        if !(self.speed >= 0.05 && self.speed <= 4.0) {
             return Err(Error::Input(format!(
-                "--speed = {} must be in (0, 100]",
+                "--speed = {} must be in [0.05, 4]",
                 self.speed
             )));
+        }
+        if let Some(t) = self.time {
+            if self.replay.is_none() || !t.is_finite() {
+                return Err(Error::Input(format!(
+                    "--time = {t} s needs --replay DIR and a finite value"
+                )));
+            }
+        }
+        if let Some(p) = &self.screenshot {
+            if p.extension().and_then(|e| e.to_str()) != Some("png") {
+                return Err(Error::Input(format!(
+                    "--screenshot {}: the file must end in .png",
+                    p.display()
+                )));
+            }
+            if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+                if !dir.is_dir() {
+                    return Err(Error::Input(format!(
+                        "--screenshot {}: the folder {} does not exist",
+                        p.display(),
+                        dir.display()
+                    )));
+                }
+            }
         }
         if !(64..=8192).contains(&self.width) || !(64..=8192).contains(&self.height) {
             return Err(Error::Input(format!(

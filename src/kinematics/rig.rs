@@ -273,6 +273,21 @@ mod tests {
         let w = &rig.wheels[0];
         assert!((poses[w.link].translation.z - (w.design_z + 0.05)).abs() < 1e-9);
         assert!(up.camber_deg[0] != r0.camber_deg[0]);
+        // The rack steers the wheel: toe changes, the wheel centre stays at its height.
+        let steered = rig
+            .solve(
+                &mut solver,
+                &Sliders {
+                    rack_m: 0.02,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+        assert!(
+            (steered.toe_deg[0] - r0.toe_deg[0]).abs() > 0.5,
+            "{steered:?}"
+        );
+        assert!((solver.poses()[w.link].translation.z - w.design_z).abs() < 1e-9);
         assert!(rig
             .solve(
                 &mut solver,

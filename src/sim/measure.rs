@@ -67,6 +67,22 @@ impl Simulation {
         self.elements[e].channels()
     }
 
+    /// The force of element `e` along the line between its attachment points, N, positive in
+    /// compression (pushing the points apart); the wrench's magnitude when the points coincide
+    /// (a bushing).
+    pub fn element_line_force(&self, e: usize) -> f64 {
+        let spec = &self.model.elements[e];
+        let a = self.attachment_state(&spec.a).pose.translation.vector;
+        let b = self.attachment_state(&spec.b).pose.translation.vector;
+        let f = self.wrenches[e].force;
+        let d = b - a;
+        if d.norm() > 1e-9 {
+            f.dot(&d) / d.norm()
+        } else {
+            f.norm()
+        }
+    }
+
     /// The latest wrench of element `e` on its body B (world, at B's point).
     pub fn element_wrench(&self, e: usize) -> Wrench {
         self.wrenches[e]

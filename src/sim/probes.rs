@@ -60,6 +60,12 @@ pub enum ProbeKind {
         /// Link index.
         link: usize,
     },
+    /// Force of an element along the line between its attachment points, N (compression
+    /// positive); `poses.csv` records it so that a replay colours the elements.
+    LineForce {
+        /// Element index.
+        element: usize,
+    },
 }
 
 /// A named probe with the axes it reports.
@@ -136,6 +142,7 @@ impl Probe {
                 .map(|c| format!("{}_{c}", self.name))
                 .collect(),
             ProbeKind::ClosureGap { .. } => vec![format!("{}_gap_m", self.name)],
+            ProbeKind::LineForce { .. } => vec![format!("{}_line_force_n", self.name)],
             ProbeKind::Pose { .. } => ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"]
                 .iter()
                 .map(|c| format!("{}_{c}", self.name))
@@ -193,6 +200,7 @@ impl Probe {
                 let (f, m) = sim.joint_reaction(*joint).unwrap_or_default();
                 out.extend(f.iter().chain(m.iter()));
             }
+            ProbeKind::LineForce { element } => out.push(sim.element_line_force(*element)),
             ProbeKind::Pose { link } => {
                 let p = sim.link_pose(*link);
                 let q = p.rotation.quaternion();

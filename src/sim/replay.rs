@@ -1,6 +1,6 @@
 //! Replaying a recorded run: the link poses `truckdyn run` writes to `poses.csv` and the probe
 //! table of `timeseries.csv`, looked up at any time (positions interpolated linearly, rotations
-//! by spherical interpolation).
+//! by normalised linear interpolation).
 
 use crate::error::{Error, Result};
 use crate::model::{Model, Pose};
@@ -15,6 +15,9 @@ pub struct PoseTrack {
     pub t: Vec<f64>,
     /// Per link (model order), per sample: the world pose; `None` for links the file lacks.
     pub poses: Vec<Option<Vec<Pose>>>,
+    /// Per force element (model order), per sample: the force along its line, N (compression
+    /// positive); `None` when the file has no `<element>_line_force_n` column.
+    pub forces: Vec<Option<Vec<f64>>>,
 }
 
 impl PoseTrack {
@@ -67,7 +70,32 @@ impl PoseTrack {
             }
             poses.push(Some(track));
         }
-        Ok(PoseTrack { t, poses })
+        let forces = model
+            .elements
+            .iter()
+            .map(|e| {
+                table
+                    .column(&format!("{}_line_force_n", e.name))
+                    .ok()
+                    .map(<[f64]>::to_vec)
+            })
+            .collect();
+        Ok(PoseTrack { t, poses, forces })
+    }
+
+    /// The force of element `e` at time `t` (linear interpolation, held at the ends).
+    pub fn force(&self, e: usize, t: f64) -> Option<f64> {
+        let f = self.forces.get(e)?.as_ref()?;
+        let n = self.t.len();
+        if n == 1 || t <= self.t[0] {
+            return Some(f[0]);
+        }
+        if t >= self.t[n - 1] {
+            return Some(f[n - 1]);
+        }
+        let i = self.t.partition_point(|&x| x <= t) - 1;
+        let s = (t - self.t[i]) / (self.t[i + 1] - self.t[i]);
+        Some(f[i] + s * (f[i + 1] - f[i]))
     }
 
     /// Recorded time span, s.
@@ -89,10 +117,10 @@ impl PoseTrack {
         let s = (t - self.t[i]) / (self.t[i + 1] - self.t[i]);
         let (a, b) = (&track[i], &track[i + 1]);
         let p = a.translation.vector.lerp(&b.translation.vector, s);
-        let r = a
-            .rotation
-            .try_slerp(&b.rotation, s, 1e-12)
-            .unwrap_or(a.rotation);
+        // Normalised linear interpolation: for the small rotations between recorded rows it
+        // equals the spherical one to third order and stays exactly unit (slerp's sin-weights
+        // lose ~1e-9 of the norm when the two rotations are nearly equal).
+        let r = a.rotation.nlerp(&b.rotation, s);
         Some(Pose::from_parts(Translation3::from(p), r))
     }
 }

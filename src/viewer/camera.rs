@@ -31,19 +31,22 @@ impl Orbit {
     }
 }
 
-/// A sphere (centre, radius) around the visuals of the model at `poses`.
+/// A sphere (centre, radius) around the visuals of the model in its design pose (the framing
+/// does not depend on the start sliders).
 fn bounds(view: &View) -> (nalgebra::Vector3<f64>, f64) {
     use crate::model::Geometry;
     let mut pts = Vec::new();
+    let design = view.model.design_poses();
     for (l, link) in view.model.links.iter().enumerate() {
-        let pose = &view.poses[l];
+        let pose = &design[l];
         pts.push((pose.translation.vector, 0.0));
         for s in &link.visuals {
             let size = match &s.geometry {
                 Geometry::Box { size } => 0.5 * nalgebra::Vector3::from(*size).norm(),
-                Geometry::Cylinder { radius, length } | Geometry::Capsule { radius, length } => {
+                Geometry::Cylinder { radius, length } => {
                     (radius * radius + 0.25 * length * length).sqrt()
                 }
+                Geometry::Capsule { radius, length } => 0.5 * length + radius,
                 Geometry::Sphere { radius } => *radius,
                 Geometry::Mesh { .. } => 0.0,
             };
@@ -103,15 +106,17 @@ pub fn control(
             let right = nalgebra::Vector3::new(-sy, cy, 0.0);
             let up =
                 nalgebra::Vector3::new(-o.pitch.sin() * cy, -o.pitch.sin() * sy, o.pitch.cos());
+            // Drag the scene with the pointer: the focus moves against the pointer sideways and
+            // with it vertically (screen y grows downwards).
             let k = o.distance * 0.0015;
-            o.focus += (right * d.x as f64 + up * d.y as f64) * k;
+            o.focus += (-right * d.x as f64 + up * d.y as f64) * k;
         }
         let s = match scroll.unit {
             MouseScrollUnit::Line => scroll.delta.y as f64,
             MouseScrollUnit::Pixel => scroll.delta.y as f64 / 40.0,
         };
         if s != 0.0 {
-            o.distance = (o.distance * (1.0 - 0.1 * s)).clamp(0.05, 500.0);
+            o.distance = (o.distance * (-0.1 * s).exp()).clamp(0.05, 500.0);
         }
     }
     if keys.just_pressed(KeyCode::KeyF) {

@@ -84,8 +84,8 @@ pub struct FrameStats {
     pub counted: u64,
     /// Longest frame after the first 3, s.
     pub max: f64,
-    /// Simulated and wall-clock seconds of live playing, and lag events.
-    pub physics: Option<(f64, f64, u32)>,
+    /// Simulated and wall-clock seconds of live playing, seconds spent stepping, catch-ups.
+    pub physics: Option<(f64, f64, f64, u32)>,
 }
 
 /// The viewer state.
@@ -119,6 +119,8 @@ pub struct View {
     pub stats: Arc<Mutex<FrameStats>>,
     /// The latest error to show.
     pub message: Option<String>,
+    /// Unpause the live simulation at the first frame.
+    pub start_playing: bool,
 }
 
 /// `--screenshot` plan. The first frames can be blank while the renderer still compiles its
@@ -132,7 +134,14 @@ struct ScreenshotPlan {
     still: bool,
     shot: Arc<Mutex<Shot>>,
     next_frame: u64,
+    /// Consecutive rendered frames with no render pipeline still compiling.
+    ready: Arc<std::sync::atomic::AtomicU32>,
+    started: std::time::Instant,
+    requested_at: Option<std::time::Instant>,
 }
+
+/// Give up on a screenshot after this long, s.
+const SCREENSHOT_TIMEOUT_S: u64 = 180;
 
 /// The state of the captures.
 #[derive(Default)]
@@ -200,9 +209,15 @@ fn prepare(a: &ViewArgs, stats: Arc<Mutex<FrameStats>>) -> Result<View> {
     let rig = match (&a.wheels, &a.rack_joint) {
         (None, None) => Rig::find(model),
         (w, r) => {
+            // Without --wheels: the usual wheel names that exist in the model.
+            let default = ["wheel_left", "wheel_right"]
+                .into_iter()
+                .filter(|n| model.link_index(n).is_some())
+                .collect::<Vec<_>>()
+                .join(",");
             let names: Vec<String> = w
                 .clone()
-                .unwrap_or_else(|| "wheel_left,wheel_right".into())
+                .unwrap_or(default)
                 .split(',')
                 .map(|s| s.trim().to_string())
                 .filter(|s| !s.is_empty())
@@ -220,7 +235,13 @@ fn prepare(a: &ViewArgs, stats: Arc<Mutex<FrameStats>>) -> Result<View> {
             } else {
                 None
             };
-            let t = poses.span().0;
+            let (t0, t1) = poses.span();
+            let t = a.time.unwrap_or(t0);
+            if !(t0..=t1).contains(&t) {
+                return Err(Error::Input(format!(
+                    "--time = {t} s is outside the recording ({t0} … {t1} s)"
+                )));
+            }
             Some(Replay {
                 poses,
                 probes,
@@ -290,14 +311,33 @@ fn prepare(a: &ViewArgs, stats: Arc<Mutex<FrameStats>>) -> Result<View> {
         })
         .filter(|z| z.is_finite())
         .unwrap_or(0.0);
+    if let Some(s) = &scene {
+        // Report a scene that cannot be built now (exit code 2), not later on the thread.
+        s.build()?;
+    }
+    let mut kin = kin;
+    let mut start_poses = model.design_poses();
+    if let (Some(k), Mode::Kinematics) = (kin.as_mut(), mode) {
+        let r = k.rig.solve(&mut k.solver, &k.sliders).map_err(|e| {
+            Error::Input(format!(
+                "--travel {} / --roll {} / --rack {}: the linkage cannot reach this position: {e}",
+                a.travel, a.roll, a.rack
+            ))
+        })?;
+        k.readout = Some(r);
+        k.solved = Some(k.sliders);
+        start_poses = k.solver.poses();
+    }
+    // The live clock starts with the first frame (the first frames can take seconds).
     let live = match (&scene, mode) {
-        (Some(s), Mode::Live) => Some(Live::start(s.clone(), !a.paused, a.speed)),
+        (Some(s), Mode::Live) => Some(Live::start(s.clone(), false, a.speed)),
         _ => None,
     };
     let mut view = View {
         model,
         mode,
-        poses: model.design_poses(),
+        poses: start_poses,
+        start_playing: mode == Mode::Live && !a.paused,
         lines: Vec::new(),
         closures: Vec::new(),
         probes: Vec::new(),
@@ -320,7 +360,18 @@ fn advance(mut view: ResMut<View>, time: Res<Time>) {
     match view.mode {
         Mode::Live => {
             let Some(live) = &view.live else { return };
-            let Ok(s) = live.shared.lock() else { return };
+            if std::mem::take(&mut view.start_playing) {
+                live.control(|c| c.playing = true);
+            }
+            if live.stopped() {
+                let msg = live.shared.lock().ok().and_then(|s| s.error.clone());
+                view.message = Some(msg.unwrap_or_else(|| "the physics thread has stopped".into()));
+                return;
+            }
+            let Ok(s) = live.shared.lock() else {
+                view.message = Some("the physics state is poisoned (a thread panicked)".into());
+                return;
+            };
             if let Some(snap) = &s.snapshot {
                 view.t = snap.t;
                 view.poses.clone_from(&snap.poses);
@@ -330,7 +381,7 @@ fn advance(mut view: ResMut<View>, time: Res<Time>) {
             }
             view.message.clone_from(&s.error);
             if let Ok(mut st) = view.stats.lock() {
-                st.physics = Some((s.played.0, s.busy, s.lag_events));
+                st.physics = Some((s.played.0, s.played.1, s.busy, s.lag_events));
             }
             drop(s);
             for l in &view.lines {
@@ -359,6 +410,7 @@ fn advance(mut view: ResMut<View>, time: Res<Time>) {
                 }
                 Err(e) => {
                     k.error = Some(e.to_string());
+                    k.readout = None;
                     eprintln!("kinematics: {e}");
                 }
             }
@@ -385,6 +437,14 @@ fn advance(mut view: ResMut<View>, time: Res<Time>) {
             view.probes = r.probes.as_ref().map(|p| p.values(t)).unwrap_or_default();
             view.t = t;
             geometry_from_poses(view);
+            if let Some(r) = view.replay.as_ref() {
+                for (e, l) in view.lines.iter_mut().enumerate() {
+                    l.force = r.poses.force(e, t);
+                    if let Some(f) = l.force {
+                        view.force_scale = view.force_scale.max(f.abs());
+                    }
+                }
+            }
         }
     }
 }
@@ -416,13 +476,31 @@ fn screenshot(
         exit.write(AppExit::Success);
         return;
     }
-    if shot.pending || frames < plan.frames as u64 || frames < plan.next_frame {
+    if plan.started.elapsed().as_secs() > SCREENSHOT_TIMEOUT_S {
+        shot.saved = Some(Err(format!(
+            "no screenshot after {SCREENSHOT_TIMEOUT_S} s (the renderer never got ready)"
+        )));
+        return;
+    }
+    if shot.pending {
+        // A capture that never arrives is retried.
+        if plan
+            .requested_at
+            .is_some_and(|t| t.elapsed().as_secs() > 20)
+        {
+            shot.pending = false;
+        }
+        return;
+    }
+    let ready = plan.ready.load(std::sync::atomic::Ordering::SeqCst);
+    if frames < plan.frames as u64 || frames < plan.next_frame || ready < 5 {
         return;
     }
     shot.pending = true;
     shot.attempts += 1;
     drop(shot);
     plan.next_frame = frames + 3;
+    plan.requested_at = Some(std::time::Instant::now());
     let (state, path, still) = (plan.shot.clone(), plan.path.clone(), plan.still);
     commands
         .spawn(Screenshot::primary_window())
@@ -488,6 +566,7 @@ pub fn run(a: &ViewArgs) -> Result<()> {
     .insert_resource(ClearColor(Color::srgb(0.93, 0.94, 0.96)))
     .insert_resource(panel::UiState {
         hide_frame_time: a.screenshot.is_some(),
+        hidden: a.hide_panel,
         ..Default::default()
     })
     .insert_resource(view)
@@ -505,6 +584,20 @@ pub fn run(a: &ViewArgs) -> Result<()> {
     )
     .add_systems(EguiPrimaryContextPass, panel::ui);
     let shot = Arc::new(Mutex::new(Shot::default()));
+    let ready = Arc::new(std::sync::atomic::AtomicU32::new(0));
+    if a.screenshot.is_some() {
+        use bevy::render::{render_resource::PipelineCache, Render, RenderApp};
+        let r = ready.clone();
+        if let Some(render) = app.get_sub_app_mut(RenderApp) {
+            render.add_systems(Render, move |cache: Res<PipelineCache>| {
+                if cache.waiting_pipelines().next().is_none() {
+                    r.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                } else {
+                    r.store(0, std::sync::atomic::Ordering::SeqCst);
+                }
+            });
+        }
+    }
     if let Some(path) = &a.screenshot {
         let still = match mode {
             Mode::Kinematics => true,
@@ -517,6 +610,9 @@ pub fn run(a: &ViewArgs) -> Result<()> {
             still,
             shot: shot.clone(),
             next_frame: 0,
+            ready: ready.clone(),
+            started: std::time::Instant::now(),
+            requested_at: None,
         })
         .add_systems(Update, screenshot);
     }
@@ -532,11 +628,12 @@ pub fn run(a: &ViewArgs) -> Result<()> {
                 s.max * 1e3
             );
         }
-        if let Some((sim_t, busy, lags)) = s.physics {
+        if let Some((sim_t, wall, busy, lags)) = s.physics {
             eprintln!(
-                "physics: simulated {sim_t:.3} s, {busy:.3} s of it spent stepping \
-                 ({:.1}x faster than real time), {lags} catch-ups",
-                sim_t / busy.max(1e-9)
+                "physics: simulated {sim_t:.3} s in {wall:.3} s of wall-clock playing \
+                 (ratio {:.3} at speed {}), stepping took {busy:.3} s, {lags} catch-ups",
+                sim_t / wall.max(1e-9),
+                a.speed
             );
         }
     }

@@ -5,6 +5,10 @@ use super::{Mode, View};
 use bevy::prelude::*;
 use bevy_egui::{egui, EguiContexts};
 
+/// Slider ranges: wheel travel (m), roll (deg), rack (m); the start flags are checked
+/// against them.
+pub const SLIDER_RANGES: (f64, f64, f64) = (0.2, 8.0, 0.15);
+
 /// Panel state the camera needs.
 #[derive(Resource, Default)]
 pub struct UiState {
@@ -12,6 +16,8 @@ pub struct UiState {
     pub pointer_over_panel: bool,
     /// Hide the frame time (screenshots of a still scene must repeat exactly).
     pub hide_frame_time: bool,
+    /// Hide the whole panel (`--hide-panel`).
+    pub hidden: bool,
 }
 
 /// Draws the panel.
@@ -22,6 +28,10 @@ pub fn ui(
     time: Res<Time>,
 ) -> Result {
     let ctx = contexts.ctx_mut()?;
+    if state.hidden {
+        state.pointer_over_panel = false;
+        return Ok(());
+    }
     let view = &mut *view;
     egui::Window::new(format!("truckdyn — {}", view.model.name))
         .default_pos([10.0, 10.0])
@@ -50,7 +60,7 @@ pub fn ui(
                 Mode::Kinematics => kinematics(ui, view),
                 Mode::Replay => replay(ui, view),
             }
-            if let Some(msg) = &view.message {
+            if let (Some(msg), Mode::Live) = (&view.message, view.mode) {
                 ui.colored_label(egui::Color32::RED, msg);
             }
             if !view.probes.is_empty() {
@@ -91,52 +101,63 @@ pub fn ui(
 fn live(ui: &mut egui::Ui, view: &mut View) {
     let Some(live) = &view.live else { return };
     let (ctl, duration, played, busy) = match live.shared.lock() {
-        Ok(s) => (s.control, s.duration, s.played.0, s.busy),
+        Ok(s) => (s.control, s.duration, s.played, s.busy),
         Err(_) => return,
     };
-    let Some(mut ctl) = ctl else { return };
+    let Some(ctl) = ctl else { return };
     ui.label(format!("t = {:.3} s of {duration} s", view.t));
+    let (mut toggle, mut step, mut reset) = (false, false, false);
     ui.horizontal(|ui| {
-        if ui
+        toggle = ui
             .button(if ctl.playing { "pause" } else { "play" })
-            .clicked()
-        {
-            ctl.playing = !ctl.playing;
-        }
-        if ui.button("step").clicked() {
-            ctl.playing = false;
-            ctl.step_requests += 1;
-        }
-        if ui.button("reset").clicked() {
-            ctl.reset = true;
-        }
+            .clicked();
+        step = ui.button("step").clicked();
+        reset = ui.button("reset").clicked();
     });
-    ui.add(egui::Slider::new(&mut ctl.speed, 0.05..=4.0).text("speed (× real time)"));
-    if played > 0.0 {
+    let mut speed = ctl.speed;
+    let speed_changed = ui
+        .add(egui::Slider::new(&mut speed, 0.05..=4.0).text("speed (× real time)"))
+        .changed();
+    if played.1 > 0.5 {
         ui.label(format!(
-            "physics: {:.0}x faster than real time",
-            played / busy.max(1e-9)
+            "physics: {:.2} s simulated per s played (speed {:.2}); stepping uses {:.0} % of it",
+            played.0 / played.1,
+            ctl.speed,
+            100.0 * busy / played.1
         ));
     }
-    live.control(|c| {
-        c.playing = ctl.playing;
-        c.speed = ctl.speed;
-        c.step_requests = c.step_requests.max(ctl.step_requests);
-        c.reset |= ctl.reset;
-    });
+    // Only what the user touched changes; the thread's own pauses and pending steps stay.
+    if toggle || step || reset || speed_changed {
+        live.control(|c| {
+            if toggle {
+                c.playing = !c.playing;
+            }
+            if step {
+                c.playing = false;
+                c.step_requests += 1;
+            }
+            if reset {
+                c.reset = true;
+            }
+            if speed_changed {
+                c.speed = speed;
+            }
+        });
+    }
 }
 
 fn kinematics(ui: &mut egui::Ui, view: &mut View) {
     let Some(k) = view.kin.as_mut() else { return };
     let two = k.rig.wheels.len() == 2;
-    ui.add(egui::Slider::new(&mut k.sliders.travel_m, -0.15..=0.15).text("wheel travel [m]"));
+    let (t, r, q) = SLIDER_RANGES;
+    ui.add(egui::Slider::new(&mut k.sliders.travel_m, -t..=t).text("wheel travel [m]"));
     ui.add_enabled(
         two,
-        egui::Slider::new(&mut k.sliders.roll_deg, -6.0..=6.0).text("roll [deg]"),
+        egui::Slider::new(&mut k.sliders.roll_deg, -r..=r).text("roll [deg]"),
     );
     ui.add_enabled(
         k.rig.rack.is_some(),
-        egui::Slider::new(&mut k.sliders.rack_m, -0.12..=0.12).text("rack [m]"),
+        egui::Slider::new(&mut k.sliders.rack_m, -q..=q).text("rack [m]"),
     );
     if ui.button("design position").clicked() {
         k.sliders = Default::default();

@@ -49,21 +49,10 @@ impl Snapshot {
                 .elements
                 .iter()
                 .enumerate()
-                .map(|(e, spec)| {
-                    let a = sim.attachment_state(&spec.a).pose.translation.vector;
-                    let b = sim.attachment_state(&spec.b).pose.translation.vector;
-                    let f = sim.element_wrench(e).force;
-                    let d = b - a;
-                    let force = if d.norm() > 1e-9 {
-                        f.dot(&d) / d.norm()
-                    } else {
-                        f.norm()
-                    };
-                    ElementLine {
-                        a,
-                        b,
-                        force: Some(force),
-                    }
+                .map(|(e, spec)| ElementLine {
+                    a: sim.attachment_state(&spec.a).pose.translation.vector,
+                    b: sim.attachment_state(&spec.b).pose.translation.vector,
+                    force: Some(sim.element_line_force(e)),
                 })
                 .collect(),
             closures: m
@@ -81,16 +70,18 @@ impl Snapshot {
     }
 }
 
-/// Commands from the panel.
+/// The physics thread's state as the panel sees and sets it. The panel only changes what the
+/// user touched (a click adds one step request, sets `reset` or toggles `playing`); the thread
+/// consumes requests and pauses itself at the end of the scene or on a failure.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Control {
     /// Running.
     pub playing: bool,
     /// Simulated seconds per wall-clock second.
     pub speed: f64,
-    /// Single steps requested while paused.
+    /// Single steps requested and not yet taken.
     pub step_requests: u32,
-    /// Rebuild the world at t = 0.
+    /// Rebuild the world at t = 0 (pending).
     pub reset: bool,
     /// Stop the thread.
     pub quit: bool,
@@ -105,7 +96,8 @@ pub struct Shared {
     pub snapshot: Option<Snapshot>,
     /// A failure (divergence, build error); the thread pauses.
     pub error: Option<String>,
-    /// Simulated time and the wall-clock time spent playing, s (the real-time factor).
+    /// Simulated time and wall-clock time while playing, s: equal when the physics keeps real
+    /// time (at speed 1).
     pub played: (f64, f64),
     /// Wall time spent inside `step`, s.
     pub busy: f64,
@@ -139,9 +131,37 @@ impl Live {
         let s2 = shared.clone();
         let thread = std::thread::Builder::new()
             .name("truckdyn-physics".into())
-            .spawn(move || physics_loop(scene, s2))
-            .ok();
-        Live { shared, thread }
+            .spawn(move || {
+                // A panic in the engine must not leave a silently frozen picture.
+                let s3 = s2.clone();
+                let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(move || {
+                    physics_loop(scene, s3)
+                }));
+                if let Err(e) = r {
+                    let msg = e
+                        .downcast_ref::<String>()
+                        .cloned()
+                        .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                        .unwrap_or_else(|| "unknown".into());
+                    if let Ok(mut s) = s2.lock() {
+                        s.error = Some(format!("the physics thread stopped: {msg}"));
+                    }
+                }
+            });
+        if let Err(e) = &thread {
+            if let Ok(mut s) = shared.lock() {
+                s.error = Some(format!("cannot start the physics thread: {e}"));
+            }
+        }
+        Live {
+            shared,
+            thread: thread.ok(),
+        }
+    }
+
+    /// Whether the thread has stopped (it only stops on quit, a build error or a panic).
+    pub fn stopped(&self) -> bool {
+        self.thread.as_ref().is_none_or(|t| t.is_finished())
     }
 
     /// Applies `f` to the commands.
@@ -193,8 +213,10 @@ fn physics_loop(scene: Scene, shared: Arc<Mutex<Shared>>) {
     let dt = sim.settings.dt;
     // The wall-clock anchor of the current play period: (instant, sim time, speed).
     let mut anchor: Option<(Instant, f64, f64)> = None;
+    let mut last_wall: Option<Instant> = None;
     let mut publish = true;
     loop {
+        // Take the pending requests (the panel only ever adds to them).
         let Some(ctl) = shared.lock().ok().and_then(|mut s| {
             let c = s.control?;
             if let Some(cm) = s.control.as_mut() {
@@ -220,24 +242,33 @@ fn physics_loop(scene: Scene, shared: Arc<Mutex<Shared>>) {
             }
         }
         let mut todo = ctl.step_requests as u64;
+        let mut wall = 0.0;
         if ctl.playing {
             let now = Instant::now();
             let (w0, t0, sp) = *anchor.get_or_insert((now, sim.time(), ctl.speed));
-            if sp != ctl.speed {
+            let (w0, t0, sp) = if sp != ctl.speed {
                 anchor = Some((now, sim.time(), ctl.speed));
-            }
-            let target = t0 + sp * (now - w0).as_secs_f64();
-            let behind = target - sim.time();
+                (now, sim.time(), ctl.speed)
+            } else {
+                (w0, t0, sp)
+            };
+            let mut behind = t0 + sp * (now - w0).as_secs_f64() - sim.time();
             if behind > 0.25 * sp.max(1.0) {
                 // Cannot keep up: skip ahead in wall time instead of accumulating lag.
                 anchor = Some((now, sim.time(), ctl.speed));
+                behind = 0.0;
                 if let Ok(mut s) = shared.lock() {
                     s.lag_events += 1;
                 }
             }
             todo += (behind.max(0.0) / dt).floor() as u64;
+            if let Some(last) = last_wall {
+                wall = (now - last).as_secs_f64();
+            }
+            last_wall = Some(now);
         } else {
             anchor = None;
+            last_wall = None;
         }
         let started = Instant::now();
         let t_before = sim.time();
@@ -279,16 +310,16 @@ fn physics_loop(scene: Scene, shared: Arc<Mutex<Shared>>) {
             }
         }
         let busy = started.elapsed().as_secs_f64();
-        if publish {
-            let snap = Snapshot::of(&sim, &columns, &row);
-            if let Ok(mut s) = shared.lock() {
-                s.snapshot = Some(snap);
-                if ctl.playing {
-                    s.played.0 += sim.time() - t_before;
-                }
-                s.busy += busy;
+        if let Ok(mut s) = shared.lock() {
+            if ctl.playing {
+                s.played.0 += sim.time() - t_before;
+                s.played.1 += wall;
             }
-            publish = false;
+            s.busy += busy;
+            if publish {
+                s.snapshot = Some(Snapshot::of(&sim, &columns, &row));
+                publish = false;
+            }
         }
         if stepped == 0 {
             std::thread::sleep(Duration::from_millis(2));
