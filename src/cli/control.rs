@@ -145,13 +145,6 @@ fn model(name: &str) -> Result<RideModel> {
     RideModel::by_name(name).map_err(|e| Error::Input(format!("--model: {e}")))
 }
 
-fn out_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
-        path: dir.to_path_buf(),
-        source,
-    })
-}
-
 fn run_compare(a: &CompareArgs) -> Result<()> {
     let model = model(&a.model)?;
     if !(a.speed_kmh > 0.0 && a.speed_kmh <= 200.0 && a.duration_s > 2.5 && a.duration_s <= 3600.0)
@@ -261,7 +254,7 @@ fn run_compare(a: &CompareArgs) -> Result<()> {
     let csv = table(&rows);
     super::emit(&csv, None)?;
     if let Some(dir) = &a.out {
-        out_dir(dir)?;
+        super::create_dir(dir)?;
         super::emit(&csv, Some(&dir.join("compare.csv")))?;
         let (dt, _) = cfg.steps();
         plots(dir, &rows, 1.0 / dt)?;
@@ -439,7 +432,7 @@ fn run_freq(a: &FreqArgs) -> Result<()> {
     let csv = frequency::to_csv(&pts);
     super::emit(&csv, None)?;
     if let Some(dir) = &a.out {
-        out_dir(dir)?;
+        super::create_dir(dir)?;
         super::emit(&csv, Some(&dir.join("freq.csv")))?;
         let series = |g: fn(&frequency::Point) -> f64| -> Vec<Series> {
             a.damping_n_s_m

@@ -144,6 +144,14 @@ pub fn main() -> i32 {
 }
 
 /// Writes `text` to `out`, or to stdout when `out` is `None`.
+/// Creates an output folder (and its parents), naming it in the error.
+pub(crate) fn create_dir(dir: &std::path::Path) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|source| crate::Error::Io {
+        path: dir.to_path_buf(),
+        source,
+    })
+}
+
 pub(crate) fn emit(text: &str, out: Option<&std::path::Path>) -> Result<()> {
     match out {
         Some(p) => std::fs::write(p, text).map_err(|source| crate::Error::Io {

@@ -190,10 +190,7 @@ fn sd(a: &SdArgs) -> Result<()> {
 
 fn plot_cmd(a: &PlotArgs) -> Result<()> {
     let p = MountParams::read(&a.params)?;
-    std::fs::create_dir_all(&a.out).map_err(|source| Error::Io {
-        path: a.out.clone(),
-        source,
-    })?;
+    super::create_dir(&a.out)?;
     let freqs: Vec<f64> = (0..=38).map(|i| 5.0 + 2.5 * i as f64).collect();
     let amps = list("amp", THESIS_AMPS)?;
     let grid: Vec<Vec<(f64, f64)>> = amps

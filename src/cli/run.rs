@@ -2,6 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::scene::Scene;
+use crate::sim::probes::Recorder;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -59,25 +60,11 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
     });
     match scene.out_dir(out) {
         Some(dir) => {
-            std::fs::create_dir_all(&dir).map_err(|source| Error::Io {
-                path: dir.clone(),
-                source,
-            })?;
+            super::create_dir(&dir)?;
             let csv_path = dir.join("timeseries.csv");
-            let f = std::fs::File::create(&csv_path).map_err(|source| Error::Io {
-                path: csv_path.clone(),
-                source,
-            })?;
-            rec.write_csv(std::io::BufWriter::new(f))
-                .map_err(|e| Error::Input(format!("{}: {e}", csv_path.display())))?;
+            write_table(&rec, &csv_path)?;
             let pose_path = dir.join("poses.csv");
-            let f = std::fs::File::create(&pose_path).map_err(|source| Error::Io {
-                path: pose_path.clone(),
-                source,
-            })?;
-            poses
-                .write_csv(std::io::BufWriter::new(f))
-                .map_err(|e| Error::Input(format!("{}: {e}", pose_path.display())))?;
+            write_table(&poses, &pose_path)?;
             let sum_path = dir.join("summary.json");
             let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
             super::emit(&(text + "\n"), Some(&sum_path))?;
@@ -94,4 +81,14 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Writes a recorded table as CSV to `path`.
+fn write_table(rec: &Recorder, path: &Path) -> Result<()> {
+    let f = std::fs::File::create(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    rec.write_csv(std::io::BufWriter::new(f))
+        .map_err(|e| Error::Input(format!("{}: {e}", path.display())))
 }

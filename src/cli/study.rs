@@ -55,10 +55,7 @@ pub enum StudyTool {
 }
 
 fn write(dir: &Path, params: &[String], objectives: &[String], vs: &[Variant]) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|source| Error::Io {
-        path: dir.to_path_buf(),
-        source,
-    })?;
+    super::create_dir(dir)?;
     let csv = study::to_csv(params, objectives, vs);
     super::emit(&csv, Some(&dir.join("study.csv")))?;
     if objectives.len() >= 2 {

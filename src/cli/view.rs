@@ -5,6 +5,10 @@ use crate::model::Override;
 use clap::Args;
 use std::path::PathBuf;
 
+/// The viewer's kinematic slider ranges (±): wheel travel (m), roll (deg), rack (m); the start
+/// flags are checked against them.
+pub const SLIDER_RANGES: (f64, f64, f64) = (0.2, 8.0, 0.15);
+
 /// `view` flags.
 #[derive(Debug, Clone, Args)]
 pub struct ViewArgs {
@@ -79,8 +83,7 @@ impl ViewArgs {
                 "--set applies to an --urdf model; a scene sets its properties in [set]".into(),
             ));
         }
-        // The panel's slider ranges (wheel travel m, roll deg, rack m).
-        let (t, r, q) = (0.2, 8.0, 0.15);
+        let (t, r, q) = SLIDER_RANGES;
         for (flag, v, lim) in [
             ("--travel", self.travel, t),
             ("--roll", self.roll, r),

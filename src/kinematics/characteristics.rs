@@ -57,28 +57,39 @@ pub fn wheel_radius(model: &Model, link: usize) -> Result<f64> {
         })
 }
 
+/// The wheel link called `name` (`--wheels`).
+pub(crate) fn wheel_link(model: &Model, name: &str) -> Result<usize> {
+    model.link_index(name).ok_or_else(|| {
+        Error::Input(format!(
+            "{}: --wheels: no link named \"{name}\"",
+            model.source
+        ))
+    })
+}
+
+/// The rack joint called `name` (`--rack`): it must exist and have one degree of freedom.
+pub(crate) fn rack_joint(model: &Model, name: &str) -> Result<usize> {
+    let j = model.joint_index(name).ok_or_else(|| {
+        Error::Input(format!(
+            "{}: --rack: no joint named \"{name}\"",
+            model.source
+        ))
+    })?;
+    if model.joints[j].kind.dofs() != 1 {
+        return Err(Error::Input(format!(
+            "{}: --rack: joint \"{name}\" is {}, not a one-DoF joint",
+            model.source,
+            model.joints[j].kind.as_str()
+        )));
+    }
+    Ok(j)
+}
+
 impl Axle {
     /// Finds the wheels and the rack by name.
     pub fn new(model: &Model, left: &str, right: &str, rack: &str) -> Result<Axle> {
-        let link = |n: &str| {
-            model.link_index(n).ok_or_else(|| {
-                Error::Input(format!("{}: --wheels: no link named \"{n}\"", model.source))
-            })
-        };
-        let wheels = [link(left)?, link(right)?];
-        let rack_j = model.joint_index(rack).ok_or_else(|| {
-            Error::Input(format!(
-                "{}: --rack: no joint named \"{rack}\"",
-                model.source
-            ))
-        })?;
-        if model.joints[rack_j].kind.dofs() != 1 {
-            return Err(Error::Input(format!(
-                "{}: --rack: joint \"{rack}\" is {}, not a one-DoF joint",
-                model.source,
-                model.joints[rack_j].kind.as_str()
-            )));
-        }
+        let wheels = [wheel_link(model, left)?, wheel_link(model, right)?];
+        let rack_j = rack_joint(model, rack)?;
         let carriers = [0, 1].map(|i| {
             model
                 .parent_joint(wheels[i])

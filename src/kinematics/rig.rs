@@ -6,7 +6,7 @@
 //! +x (left side up), so the left wheel rebounds and the right one jounces by (T/2) tan φ, T the
 //! design wheel-centre track (twice the lateral offset for a single corner).
 
-use super::characteristics::{contact_point, toe_camber, wheel_radius};
+use super::characteristics::{contact_point, rack_joint, toe_camber, wheel_link, wheel_radius};
 use super::solver::{Solver, Target};
 use crate::error::{Error, Result};
 use crate::model::{Model, Pose};
@@ -73,12 +73,7 @@ impl Rig {
         let poses = model.design_poses();
         let mut out = Vec::new();
         for name in wheels {
-            let link = model.link_index(name).ok_or_else(|| {
-                Error::Input(format!(
-                    "{}: --wheels: no link named \"{name}\"",
-                    model.source
-                ))
-            })?;
+            let link = wheel_link(model, name)?;
             let radius = wheel_radius(model, link)?;
             let p = &poses[link];
             let side = if p.translation.y >= 0.0 { 1.0 } else { -1.0 };
@@ -90,22 +85,7 @@ impl Rig {
                 design_contact_y: contact_point(p, radius).y,
             });
         }
-        let rack = match rack {
-            None => None,
-            Some(r) => {
-                let j = model.joint_index(r).ok_or_else(|| {
-                    Error::Input(format!("{}: --rack: no joint named \"{r}\"", model.source))
-                })?;
-                if model.joints[j].kind.dofs() != 1 {
-                    return Err(Error::Input(format!(
-                        "{}: --rack: joint \"{r}\" is {}, not a one-DoF joint",
-                        model.source,
-                        model.joints[j].kind.as_str()
-                    )));
-                }
-                Some(j)
-            }
-        };
+        let rack = rack.map(|r| rack_joint(model, r)).transpose()?;
         let track = match out.as_slice() {
             [a, b] => (poses[a.link].translation.y - poses[b.link].translation.y).abs(),
             [a] => 2.0 * poses[a.link].translation.y.abs(),
@@ -118,13 +98,18 @@ impl Rig {
         })
     }
 
+    /// The usual wheel link names `wheel_left`, `wheel_right` that exist in `model`.
+    pub fn default_wheels(model: &Model) -> Vec<&'static str> {
+        ["wheel_left", "wheel_right"]
+            .into_iter()
+            .filter(|w| model.link_index(w).is_some())
+            .collect()
+    }
+
     /// The rig of a model by the usual names: wheels `wheel_left`/`wheel_right` (those that
     /// exist) and the joint `rack` if present; `None` when the model has no such wheel.
     pub fn find(model: &Model) -> Option<Rig> {
-        let wheels: Vec<&str> = ["wheel_left", "wheel_right"]
-            .into_iter()
-            .filter(|w| model.link_index(w).is_some())
-            .collect();
+        let wheels = Rig::default_wheels(model);
         if wheels.is_empty() {
             return None;
         }

@@ -83,19 +83,25 @@ impl PoseTrack {
         Ok(PoseTrack { t, poses, forces })
     }
 
+    /// The rows around time `t` and the fraction between them: (i, i + 1, s), or (i, i, 0)
+    /// before the first and after the last row (values held at the ends).
+    fn bracket(&self, t: f64) -> (usize, usize, f64) {
+        let n = self.t.len();
+        if n == 1 || t <= self.t[0] {
+            return (0, 0, 0.0);
+        }
+        if t >= self.t[n - 1] {
+            return (n - 1, n - 1, 0.0);
+        }
+        let i = self.t.partition_point(|&x| x <= t) - 1;
+        (i, i + 1, (t - self.t[i]) / (self.t[i + 1] - self.t[i]))
+    }
+
     /// The force of element `e` at time `t` (linear interpolation, held at the ends).
     pub fn force(&self, e: usize, t: f64) -> Option<f64> {
         let f = self.forces.get(e)?.as_ref()?;
-        let n = self.t.len();
-        if n == 1 || t <= self.t[0] {
-            return Some(f[0]);
-        }
-        if t >= self.t[n - 1] {
-            return Some(f[n - 1]);
-        }
-        let i = self.t.partition_point(|&x| x <= t) - 1;
-        let s = (t - self.t[i]) / (self.t[i + 1] - self.t[i]);
-        Some(f[i] + s * (f[i + 1] - f[i]))
+        let (i, j, s) = self.bracket(t);
+        Some(f[i] + s * (f[j] - f[i]))
     }
 
     /// Recorded time span, s.
@@ -106,16 +112,11 @@ impl PoseTrack {
     /// The pose of `link` at time `t` (held at the ends).
     pub fn pose(&self, link: usize, t: f64) -> Option<Pose> {
         let track = self.poses.get(link)?.as_ref()?;
-        let n = self.t.len();
-        if n == 1 || t <= self.t[0] {
-            return Some(track[0]);
+        let (i, j, s) = self.bracket(t);
+        if i == j {
+            return Some(track[i]);
         }
-        if t >= self.t[n - 1] {
-            return Some(track[n - 1]);
-        }
-        let i = self.t.partition_point(|&x| x <= t) - 1;
-        let s = (t - self.t[i]) / (self.t[i + 1] - self.t[i]);
-        let (a, b) = (&track[i], &track[i + 1]);
+        let (a, b) = (&track[i], &track[j]);
         let p = a.translation.vector.lerp(&b.translation.vector, s);
         // Normalised linear interpolation: for the small rotations between recorded rows it
         // equals the spherical one to third order and stays exactly unit (slerp's sin-weights

@@ -100,7 +100,7 @@ pub struct View {
     /// Force elements shown.
     pub lines: Vec<ElementLine>,
     /// Loop-closure points shown.
-    pub closures: Vec<(nalgebra::Vector3<f64>, nalgebra::Vector3<f64>)>,
+    pub closures: Vec<physics::Closure>,
     /// Probe values shown.
     pub probes: Vec<(String, f64)>,
     /// Time shown, s.
@@ -174,29 +174,9 @@ fn load_model(a: &ViewArgs) -> Result<(Model, Option<Scene>)> {
     }
 }
 
-/// Elements and closures from link poses (kinematics and replay: no forces).
+/// Elements and closures from the shown link poses (kinematics and replay: no forces).
 fn geometry_from_poses(view: &mut View) {
-    let m = view.model;
-    let at = |link: usize, local: &Pose| (view.poses[link] * local).translation.vector;
-    view.lines = m
-        .elements
-        .iter()
-        .map(|e| ElementLine {
-            a: at(e.a.link, &e.a.pose),
-            b: at(e.b.link, &e.b.pose),
-            force: None,
-        })
-        .collect();
-    view.closures = m
-        .closures
-        .iter()
-        .map(|c| {
-            (
-                (view.poses[c.body_a] * c.p_a).coords,
-                (view.poses[c.body_b] * c.p_b).coords,
-            )
-        })
-        .collect();
+    (view.lines, view.closures) = physics::geometry(view.model, &view.poses);
 }
 
 /// Builds the state from the flags; every input error is reported here, before a window opens.
@@ -210,11 +190,7 @@ fn prepare(a: &ViewArgs, stats: Arc<Mutex<FrameStats>>) -> Result<View> {
         (None, None) => Rig::find(model),
         (w, r) => {
             // Without --wheels: the usual wheel names that exist in the model.
-            let default = ["wheel_left", "wheel_right"]
-                .into_iter()
-                .filter(|n| model.link_index(n).is_some())
-                .collect::<Vec<_>>()
-                .join(",");
+            let default = Rig::default_wheels(model).join(",");
             let names: Vec<String> = w
                 .clone()
                 .unwrap_or(default)

@@ -5,10 +5,6 @@ use super::{Mode, View};
 use bevy::prelude::*;
 use bevy_egui::{egui, EguiContexts};
 
-/// Slider ranges: wheel travel (m), roll (deg), rack (m); the start flags are checked
-/// against them.
-pub const SLIDER_RANGES: (f64, f64, f64) = (0.2, 8.0, 0.15);
-
 /// Panel state the camera needs.
 #[derive(Resource, Default)]
 pub struct UiState {
@@ -149,7 +145,7 @@ fn live(ui: &mut egui::Ui, view: &mut View) {
 fn kinematics(ui: &mut egui::Ui, view: &mut View) {
     let Some(k) = view.kin.as_mut() else { return };
     let two = k.rig.wheels.len() == 2;
-    let (t, r, q) = SLIDER_RANGES;
+    let (t, r, q) = crate::cli::view::SLIDER_RANGES;
     ui.add(egui::Slider::new(&mut k.sliders.travel_m, -t..=t).text("wheel travel [m]"));
     ui.add_enabled(
         two,

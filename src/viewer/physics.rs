@@ -2,7 +2,7 @@
 //! paced to wall-clock time × speed, independent of the frame rate. The render loop only reads
 //! the latest [`Snapshot`]; a slow renderer never slows the physics down.
 
-use crate::model::Pose;
+use crate::model::{Model, Pose};
 use crate::scene::Scene;
 use crate::sim::probes::Probe;
 use crate::sim::Simulation;
@@ -23,6 +23,9 @@ pub struct ElementLine {
     pub force: Option<f64>,
 }
 
+/// A loop closure drawn as its two points (world, m): on body A and on body B.
+pub type Closure = (Vector3<f64>, Vector3<f64>);
+
 /// What the renderer shows of one instant.
 #[derive(Debug, Clone, Default)]
 pub struct Snapshot {
@@ -33,38 +36,51 @@ pub struct Snapshot {
     /// Force elements.
     pub lines: Vec<ElementLine>,
     /// Loop closures: world points on body A and body B.
-    pub closures: Vec<(Vector3<f64>, Vector3<f64>)>,
+    pub closures: Vec<Closure>,
     /// Probe columns and values.
     pub probes: Vec<(String, f64)>,
+}
+
+/// Force-element lines (force unknown) and loop-closure point pairs of `model` at link poses
+/// `poses`.
+pub fn geometry(model: &Model, poses: &[Pose]) -> (Vec<ElementLine>, Vec<Closure>) {
+    let at = |link: usize, local: &Pose| (poses[link] * local).translation.vector;
+    let lines = model
+        .elements
+        .iter()
+        .map(|e| ElementLine {
+            a: at(e.a.link, &e.a.pose),
+            b: at(e.b.link, &e.b.pose),
+            force: None,
+        })
+        .collect();
+    let closures = model
+        .closures
+        .iter()
+        .map(|c| {
+            (
+                (poses[c.body_a] * c.p_a).coords,
+                (poses[c.body_b] * c.p_b).coords,
+            )
+        })
+        .collect();
+    (lines, closures)
 }
 
 impl Snapshot {
     /// The state of a simulation with the probe row `row` (values of `columns`).
     pub fn of(sim: &Simulation, columns: &[String], row: &[f64]) -> Snapshot {
         let m = &sim.model;
+        let poses: Vec<Pose> = (0..m.links.len()).map(|l| sim.link_pose(l)).collect();
+        let (mut lines, closures) = geometry(m, &poses);
+        for (e, l) in lines.iter_mut().enumerate() {
+            l.force = Some(sim.element_line_force(e));
+        }
         Snapshot {
             t: sim.time(),
-            poses: (0..m.links.len()).map(|l| sim.link_pose(l)).collect(),
-            lines: m
-                .elements
-                .iter()
-                .enumerate()
-                .map(|(e, spec)| ElementLine {
-                    a: sim.attachment_state(&spec.a).pose.translation.vector,
-                    b: sim.attachment_state(&spec.b).pose.translation.vector,
-                    force: Some(sim.element_line_force(e)),
-                })
-                .collect(),
-            closures: m
-                .closures
-                .iter()
-                .map(|c| {
-                    (
-                        sim.point_state(c.body_a, &c.p_a).0,
-                        sim.point_state(c.body_b, &c.p_b).0,
-                    )
-                })
-                .collect(),
+            poses,
+            lines,
+            closures,
             probes: columns.iter().cloned().zip(row.iter().copied()).collect(),
         }
     }
