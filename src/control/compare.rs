@@ -328,9 +328,15 @@ pub fn run_one(
 ) -> Result<(Run, usize), String> {
     cfg.check()?;
     let (dt, every) = cfg.steps();
-    let d_ctrl = discretise(&model.ss, dt * every as f64);
+    let d = discretise(&model.ss, dt);
+    // The controller's plant is the simulation's when both run at the same rate.
+    let d_ctrl = if every == 1 {
+        d.clone()
+    } else {
+        discretise(&model.ss, dt * every as f64)
+    };
     let mut c = controller(name, model, &d_ctrl, cfg)?;
-    let run = run_with(model, profile, speed, duration, scale, c.as_mut(), cfg)
+    let run = run_discrete(model, &d, profile, speed, duration, scale, c.as_mut(), cfg)
         .map_err(|e| format!("{name} on {}: {e}", model.name))?;
     Ok((run, c.failures()))
 }
@@ -345,13 +351,28 @@ pub fn run_with(
     controller: &mut dyn Controller,
     cfg: &Config,
 ) -> Result<Run, String> {
+    let d = discretise(&model.ss, cfg.steps().0);
+    run_discrete(model, &d, profile, speed, duration, scale, controller, cfg)
+}
+
+/// [`run_with`] on the plant already discretised at the simulation step.
+#[allow(clippy::too_many_arguments)]
+fn run_discrete(
+    model: &RideModel,
+    d: &Discrete,
+    profile: &Profile,
+    speed: f64,
+    duration: f64,
+    scale: f64,
+    controller: &mut dyn Controller,
+    cfg: &Config,
+) -> Result<Run, String> {
     let (dt, every) = cfg.steps();
     let steps = (duration / dt).round() as usize;
-    let d = discretise(&model.ss, dt);
     let road = road_inputs(model, profile, speed, dt, scale);
     simulate(
         &model.ss,
-        &d,
+        d,
         &model.dampers,
         &cfg.damper,
         controller,
