@@ -175,12 +175,10 @@ impl Mpc {
         let q = &self.h_q * (&self.g * &x0);
         for (i, &vi) in v.iter().enumerate().take(nu) {
             // The passivity interval at the current velocity nearest to zero force.
-            let mut iv = self.passivity.intervals(vi);
-            if iv.is_empty() && vi != 0.0 {
-                // Beyond the damper's velocity limit: saturated (as `Passivity::project`).
-                iv = self.passivity.intervals(vi.signum() * self.v_limit);
-            }
-            let (lo, hi) = iv
+            // Beyond the damper's velocity limit: saturated (as `Passivity::project`).
+            let (lo, hi) = self
+                .passivity
+                .intervals_saturated(vi, self.v_limit)
                 .into_iter()
                 .min_by(|a, b| {
                     a.0.abs()

@@ -42,6 +42,23 @@ impl Passivity {
         iv[..n].to_vec()
     }
 
+    /// [`Passivity::intervals`] with the damper saturated beyond `v_limit` (the value of
+    /// [`Passivity::velocity_limit`], passed in when the caller keeps it): at larger |v| the set
+    /// at ±`v_limit` is returned instead of the empty set.
+    pub fn intervals_saturated(&self, v: f64, v_limit: f64) -> Vec<(f64, f64)> {
+        let (iv, n) = self.saturated_fixed(v, || v_limit);
+        iv[..n].to_vec()
+    }
+
+    fn saturated_fixed(&self, v: f64, v_limit: impl FnOnce() -> f64) -> ([(f64, f64); 2], usize) {
+        let (iv, n) = self.intervals_fixed(v);
+        if n == 0 && v != 0.0 {
+            self.intervals_fixed(v.signum() * v_limit())
+        } else {
+            (iv, n)
+        }
+    }
+
     fn intervals_fixed(&self, v: f64) -> ([(f64, f64); 2], usize) {
         let a = self.v_max / self.v_width;
         let b = v / self.v_width;
@@ -145,10 +162,7 @@ impl Passivity {
         if self.contains(desired, v) {
             return desired;
         }
-        let (mut iv, mut n) = self.intervals_fixed(v);
-        if n == 0 && v != 0.0 {
-            (iv, n) = self.intervals_fixed(v.signum() * self.velocity_limit());
-        }
+        let (iv, n) = self.saturated_fixed(v, || self.velocity_limit());
         let mut best = (f64::INFINITY, 0.0);
         for &(lo, hi) in &iv[..n] {
             let c = desired.clamp(lo, hi);
