@@ -1,6 +1,7 @@
 //! Pure post-processing with no model or world: statistics, ISO 2631-1 frequency weighting and
 //! comfort metrics, Welch spectra.
 
+pub mod comfort;
 pub mod metrics;
 pub mod psd;
 pub mod stats;

@@ -49,6 +49,7 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         .into_iter()
         .map(|(k, v)| (k, serde_json::to_value(v).unwrap_or_default()))
         .collect();
+    let comfort = scene.comfort(&rec)?;
     let summary = serde_json::json!({
         "scene": scene.file,
         "model": scene.model.source,
@@ -57,7 +58,12 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         "steps": (sim_t / scene.spec.solver.dt_s).round() as u64,
         "wall_time_s": wall,
         "columns": stats,
+        "comfort": comfort
+            .iter()
+            .map(|(c, a, f)| serde_json::json!({"column": c, "axis": a.to_string(), "weighting": crate::analysis::comfort::weighting_for(*a).name(), "figures": f}))
+            .collect::<Vec<_>>(),
     });
+    let comfort_table = comfort_table(&comfort, scene.spec.comfort.as_ref().map(|c| c.settle_s));
     match scene.out_dir(out) {
         Some(dir) => {
             super::create_dir(&dir)?;
@@ -74,13 +80,55 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
                 pose_path.display(),
                 sum_path.display()
             );
+            if let Some(t) = &comfort_table {
+                print!("{t}");
+            }
         }
         None => {
             rec.write_csv(std::io::stdout().lock())
                 .map_err(|e| Error::Input(format!("stdout: {e}")))?;
+            if let Some(t) = &comfort_table {
+                eprint!("{t}");
+            }
         }
     }
     Ok(())
+}
+
+/// The comfort table `truckdyn run` prints (stdout with `--out`, else stderr after the CSV).
+fn comfort_table(
+    rows: &[(String, char, crate::analysis::comfort::ComfortFigures)],
+    settle: Option<f64>,
+) -> Option<String> {
+    use std::fmt::Write;
+    if rows.is_empty() {
+        return None;
+    }
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "ISO 2631-1 comfort (after {} s of settling; weighted r.m.s. in m/s², VDV in m/s^1.75)",
+        settle.unwrap_or(0.0)
+    );
+    let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
+    let _ = writeln!(
+        t,
+        "{:<w$}  weighting  weighted_rms  above_4hz  vdv     mtvv    rms",
+        "column"
+    );
+    for (c, a, f) in rows {
+        let _ = writeln!(
+            t,
+            "{c:<w$}  {:<9}  {:>12.4}  {:>9.4}  {:>6.3}  {:>6.3}  {:>6.3}",
+            crate::analysis::comfort::weighting_for(*a).name(),
+            f.weighted_rms_m_s2,
+            f.weighted_rms_above_4hz_m_s2,
+            f.vdv_m_s1_75,
+            f.mtvv_m_s2,
+            f.rms_m_s2
+        );
+    }
+    Some(t)
 }
 
 /// Writes a recorded table as CSV to `path`.

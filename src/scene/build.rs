@@ -116,6 +116,58 @@ impl Scene {
                 qdot,
             });
         }
+        // [vehicle]: every free body at the speed, every tyre's wheel rolling at it.
+        let vehicle = self.spec.vehicle.clone();
+        let speed = vehicle.as_ref().and_then(|v| v.speed_m_s);
+        if let Some(v) = speed {
+            if !v.is_finite() {
+                return Err(self.err("vehicle.speed_m_s", "must be finite"));
+            }
+            for e in &self.model.elements {
+                if !matches!(e.kind, ElementKind::Tyre(_)) {
+                    continue;
+                }
+                let Some(ji) = self.model.parent_joint(e.b.link) else {
+                    continue;
+                };
+                if self.model.joints[ji].kind.dofs() != 1
+                    || initial.iter().any(|i: &InitialJoint| i.joint == ji)
+                {
+                    continue;
+                }
+                let key = format!("vehicle (tyre \"{}\")", e.name);
+                initial.push(InitialJoint {
+                    joint: ji,
+                    q: 0.0,
+                    qdot: v / self.rolling_radius(&key, ji)?,
+                });
+            }
+        }
+        let speed_control = match vehicle.as_ref().and_then(|v| v.speed_control.clone()) {
+            None => None,
+            Some(sc) => {
+                let key = "vehicle.speed_control";
+                let target = sc
+                    .target_m_s
+                    .or(speed)
+                    .ok_or_else(|| self.err(key, "needs target_m_s (or vehicle.speed_m_s)"))?;
+                let joints = sc
+                    .joints
+                    .iter()
+                    .map(|j| self.joint(key, j))
+                    .collect::<Result<Vec<_>>>()?;
+                Some(crate::sim::SpeedControl {
+                    joints,
+                    link: self.link(key, &sc.link)?,
+                    target_m_s: target,
+                    kp: sc.kp_n_m_s,
+                    ki: sc.ki_n_m,
+                    max_torque: sc.max_torque_n_m,
+                    integral: 0.0,
+                    torque: 0.0,
+                })
+            }
+        };
         let road = self.road()?;
         let mut drivers = Vec::new();
         let mut loads = Vec::new();
@@ -185,6 +237,8 @@ impl Scene {
                     Some(kind) => self.control_loops(kind)?,
                     None => Vec::new(),
                 },
+                initial_speed_m_s: speed,
+                speed_control,
             },
         )?;
         let mut probes = Vec::new();

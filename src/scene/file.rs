@@ -15,6 +15,9 @@ pub struct SceneFile {
     /// xacro property overrides.
     #[serde(default)]
     pub set: BTreeMap<String, toml::Value>,
+    /// xacro arguments (as `--arg name:=value`).
+    #[serde(default)]
+    pub args: BTreeMap<String, String>,
     /// Run length and output.
     pub run: RunSection,
     /// Solver settings.
@@ -36,6 +39,51 @@ pub struct SceneFile {
     pub controllers: Vec<super::control::ControllerSection>,
     /// Which probe columns the controllers weigh and `control compare --scene` reports.
     pub control: Option<super::control::ControlSection>,
+    /// A free vehicle's initial speed and its speed controller.
+    pub vehicle: Option<VehicleSection>,
+    /// ISO 2631-1 comfort figures `truckdyn run` prints after the run.
+    pub comfort: Option<ComfortSection>,
+}
+
+/// `[comfort]`: acceleration columns whose ISO 2631-1 figures `truckdyn run` reports.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComfortSection {
+    /// Acceleration columns (`NAME_x_m_s2` ...; the axis picks Wd or Wk).
+    pub columns: Vec<String>,
+    /// Seconds at the start left out (the vehicle settling), s.
+    #[serde(default)]
+    pub settle_s: f64,
+}
+
+/// `[vehicle]`: a road vehicle on free bodies.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSection {
+    /// Initial forward speed, m/s: every free body moves at it along x, every wheel with a
+    /// tyre rolls at it (ω = v / the tyre's effective rolling radius at nominal load).
+    pub speed_m_s: Option<f64>,
+    /// A PI controller on the drive torque holding a speed.
+    pub speed_control: Option<SpeedControlSection>,
+}
+
+/// `[vehicle.speed_control]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedControlSection {
+    /// Target speed, m/s (default: `vehicle.speed_m_s`).
+    pub target_m_s: Option<f64>,
+    /// The driven spin joints; the torque is shared equally.
+    pub joints: Vec<String>,
+    /// The link whose forward speed (its x axis, at its origin) is controlled.
+    pub link: String,
+    /// Proportional gain, N m per m/s (all joints together).
+    pub kp_n_m_s: f64,
+    /// Integral gain, N m per m (all joints together).
+    #[serde(default)]
+    pub ki_n_m: f64,
+    /// Largest drive torque, N m (all joints together; braking allowed down to −max).
+    pub max_torque_n_m: f64,
 }
 
 /// `[run]`.

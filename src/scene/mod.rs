@@ -60,10 +60,19 @@ impl Scene {
                 },
             })
             .collect();
+        let args = spec
+            .args
+            .iter()
+            .map(|(k, v)| model::Arg {
+                name: k.clone(),
+                value: v.clone(),
+            })
+            .collect();
         let model = model::load(
             &dir.join(&spec.model),
             &LoadOptions {
                 overrides,
+                args,
                 ..Default::default()
             },
         )?;
@@ -137,6 +146,56 @@ impl Scene {
             self.spec.run.output_dt_s,
             progress,
         )
+    }
+
+    /// The `[comfort]` figures of a recorded run: (column, axis, figures) per column.
+    pub fn comfort(
+        &self,
+        rec: &Recorder,
+    ) -> Result<Vec<(String, char, crate::analysis::comfort::ComfortFigures)>> {
+        use crate::analysis::comfort::{axis_of, figures, ComfortSignal};
+        let Some(c) = &self.spec.comfort else {
+            return Ok(Vec::new());
+        };
+        let t = rec.column("t_s").unwrap_or_default();
+        if t.len() < 2 {
+            return Err(Error::Scene {
+                file: self.file.clone(),
+                key: "comfort".into(),
+                msg: "the run recorded fewer than two rows".into(),
+            });
+        }
+        let fs = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]);
+        let mut out = Vec::new();
+        for (i, col) in c.columns.iter().enumerate() {
+            let key = format!("comfort.columns[{i}]");
+            let bad = |msg: String| Error::Scene {
+                file: self.file.clone(),
+                key: key.clone(),
+                msg,
+            };
+            let axis = axis_of(col).ok_or_else(|| {
+                bad(format!("`{col}` is not an acceleration column (NAME_x_m_s2, NAME_y_m_s2 or NAME_z_m_s2)"))
+            })?;
+            let data = rec.column(col).ok_or_else(|| {
+                bad(format!(
+                    "no column `{col}` (the probes give: {})",
+                    rec.columns.join(", ")
+                ))
+            })?;
+            let f = figures(
+                &ComfortSignal {
+                    name: col.clone(),
+                    axis,
+                    samples: &data,
+                },
+                fs,
+                c.settle_s,
+            )
+            .map_err(|e| bad(e.to_string()))?;
+            out.push((col.clone(), axis, f));
+        }
+        Ok(out)
     }
 
     /// [`Scene::run`], also recording every link's world pose at the output times (what

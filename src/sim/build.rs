@@ -86,7 +86,32 @@ impl Simulation {
             initial,
             environment,
             controllers,
+            initial_speed_m_s,
+            speed_control,
         } = setup;
+        if let Some(sc) = &speed_control {
+            for &j in &sc.joints {
+                let jt = &model.joints[j];
+                if !matches!(jt.kind, JointKind::Revolute | JointKind::Continuous) {
+                    return Err(Error::Input(format!(
+                        "speed control on joint \"{}\": only revolute and continuous joints take a torque",
+                        jt.name
+                    )));
+                }
+            }
+            let ok = [sc.target_m_s, sc.kp, sc.ki, sc.max_torque]
+                .iter()
+                .all(|x| x.is_finite())
+                && sc.max_torque > 0.0
+                && sc.kp >= 0.0
+                && sc.ki >= 0.0
+                && !sc.joints.is_empty();
+            if !ok {
+                return Err(Error::Input(
+                    "speed control: target, gains and the torque limit must be finite, the gains non-negative, the limit positive, and at least one joint given".into(),
+                ));
+            }
+        }
         for t in &torques {
             let j = &model.joints[t.joint];
             if !matches!(j.kind, JointKind::Revolute | JointKind::Continuous) {
@@ -373,12 +398,27 @@ impl Simulation {
             loads,
             torques,
             controllers,
+            speed_control,
             snap: Vec::new(),
             prev_vel: Vec::new(),
             t: 0.0,
             steps: 0,
             model,
         };
+        if let Some(v) = initial_speed_m_s {
+            if !v.is_finite() {
+                return Err(Error::Input(format!("initial speed {v} m/s is not finite")));
+            }
+            // Free bodies (children of floating joints) move at v along x; the bodies below them
+            // follow through set_initial's propagation.
+            for (ji, j) in sim.model.joints.iter().enumerate() {
+                let _ = ji;
+                if j.kind == JointKind::Floating {
+                    let h = sim.bodies[sim.link_body[j.child]].handle;
+                    sim.rigid_bodies[h].set_linvel(to_rapier(&Vector3::new(v, 0.0, 0.0)), true);
+                }
+            }
+        }
         sim.set_initial(initial, &q)?;
         sim.apply_forces(0.0)?;
         Ok(sim)

@@ -12,7 +12,7 @@ mod settings;
 pub mod signal;
 pub mod world;
 
-pub use inputs::{Driver, InitialJoint, JointTorque, Load, Setup};
+pub use inputs::{Driver, InitialJoint, JointTorque, Load, Setup, SpeedControl};
 pub use settings::{JointMode, SolverSettings};
 pub use signal::Signal;
 pub use world::Simulation;

@@ -85,6 +85,7 @@ pub struct Simulation {
     pub(super) loads: Vec<Load>,
     pub(super) torques: Vec<JointTorque>,
     pub(super) controllers: Vec<super::control::ControlLoop>,
+    pub(super) speed_control: Option<super::inputs::SpeedControl>,
     pub(super) snap: Vec<BodySnap>,
     pub(super) prev_vel: Vec<(Vector3<f64>, Vector3<f64>)>,
     pub(super) t: f64,
@@ -92,6 +93,11 @@ pub struct Simulation {
 }
 
 impl Simulation {
+    /// The speed controller's last total drive torque, N m (`None` without one).
+    pub fn drive_torque(&self) -> Option<f64> {
+        self.speed_control.as_ref().map(|s| s.torque)
+    }
+
     /// Advances the world by one step `dt`: `substeps` times prescribed motions, element
     /// forces, loads and a Rapier step of `dt / substeps`.
     pub fn step(&mut self) -> Result<()> {
@@ -225,6 +231,26 @@ impl Simulation {
                     self.rigid_bodies[b.handle].add_torque(to_rapier(&(tau * sign)), true);
                 }
             }
+        }
+        if let Some(mut sc) = self.speed_control.take() {
+            let l = sc.link;
+            let bs = &self.snap[self.link_body[l]];
+            let pose = bs.pose * self.link_offset[l];
+            let v = (bs.v + bs.w.cross(&(pose.translation.vector - bs.com)))
+                .dot(&(pose.rotation * Vector3::x()));
+            let tau = sc.update(v, dt) / sc.joints.len() as f64;
+            for &ji in &sc.joints {
+                let j = &self.model.joints[ji];
+                let axis = (self.link_pose(j.parent) * j.origin).rotation * j.axis;
+                for (link, sign) in [(j.child, 1.0), (j.parent, -1.0)] {
+                    let b = &self.bodies[self.link_body[link]];
+                    if b.kind == BodyKind::Dynamic {
+                        self.rigid_bodies[b.handle]
+                            .add_torque(to_rapier(&(axis * tau * sign)), true);
+                    }
+                }
+            }
+            self.speed_control = Some(sc);
         }
         for l in &self.loads {
             let b = &self.bodies[self.link_body[l.link]];

@@ -19,7 +19,7 @@
         <truckdyn:body_a link="frame" xyz="${x} ${y} ${z - 0.25}"/>
         <truckdyn:body_b link="cab" xyz="${x} ${y} ${z}"/>
       </truckdyn:spring_damper>
-      <truckdyn:bushing name="cab_${name}_bushing" stiffness="${kx} ${ky} 0 0 0 0" damping="${kx/1000} ${ky/1000} 0 0 0 0">
+      <truckdyn:bushing name="cab_${name}_bushing" stiffness="${kx} ${ky} 0 0 0 0" damping="${kx/300} ${ky/300} 0 0 0 0">
         <truckdyn:body_a link="frame" xyz="${x} ${y} ${z}"/>
         <truckdyn:body_b link="cab" xyz="${x} ${y} ${z}"/>
       </truckdyn:bushing>

@@ -78,6 +78,10 @@
   <xacro:property name="front_leaf_beta" value="0.003"/>
   <xacro:property name="front_axle_damping" value="12000"/>
   <xacro:property name="front_roll_k" value="150000"/>
+  <xacro:property name="steering_damping" value="10000"/>   <!-- rigid axle: axle-to-tie-rod damper -->
+  <!-- Leaf-spring location per side (x, y in N/m; roll, wind-up, yaw in N m/rad) and damping -->
+  <xacro:property name="front_leaf_location" value="5e6 1e6 2e4 3e5 1e6"/>
+  <xacro:property name="front_leaf_location_damping" value="2e4 1e4 200 3e3 5e3"/>
   <xacro:property name="drive_spring_k" value="300000"/>
   <xacro:property name="rear_axle_damping" value="20000"/>
   <xacro:property name="drive_roll_k" value="400000"/>

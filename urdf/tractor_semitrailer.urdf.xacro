@@ -1,0 +1,76 @@
+<?xml version="1.0"?>
+<!-- The 40 t 4x2 tractor-semitrailer: the tractor frame free on the road, the cab on its
+     four-point suspension, the powertrain on three engine mounts, the front axle (the IFS of
+     subsystems/ifs.xacro or a rigid axle on leaf springs with its steering linkage), the drive
+     axle with twin tyres on air springs, the fifth wheel and the tridem semitrailer on air
+     springs. Ten Magic Formula tyres. Data and sources: subsystems/data.xacro, docs/vehicle.md.
+     Arguments: front_suspension:=ifs|rigid (default ifs), semitrailer:=true|false (default
+     true; without it the tractor runs solo with the kingpin load as ballast on the fifth wheel,
+     so that the axle loads stay those of the combination). -->
+<robot name="tractor_semitrailer"
+       xmlns:xacro="http://www.ros.org/wiki/xacro"
+       xmlns:drake="http://drake.mit.edu"
+       xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <xacro:arg name="front_suspension" default="ifs"/>
+  <xacro:arg name="semitrailer" default="true"/>
+  <xacro:property name="ifs" value="${'$(arg front_suspension)' == 'ifs'}"/>
+  <xacro:if value="${'$(arg front_suspension)' not in ('ifs', 'rigid')}">
+    ${xacro.fatal('front_suspension must be ifs or rigid, not $(arg front_suspension)')}
+  </xacro:if>
+
+  <xacro:include filename="subsystems/data.xacro"/>
+  <xacro:include filename="subsystems/frame.xacro"/>
+  <xacro:include filename="subsystems/cab.xacro"/>
+  <xacro:include filename="subsystems/powertrain.xacro"/>
+  <xacro:include filename="subsystems/rigid_front_axle.xacro"/>
+  <xacro:include filename="subsystems/drive_axle.xacro"/>
+  <xacro:include filename="subsystems/semitrailer.xacro"/>
+
+  <link name="world"/>
+  <joint name="tractor_free" type="floating"><parent link="world"/><child link="frame"/></joint>
+  <xacro:if value="${ifs}">
+    <xacro:tractor_frame extra="${m_ifs_subframe}"/>
+  </xacro:if>
+  <xacro:unless value="${ifs}">
+    <xacro:tractor_frame/>
+  </xacro:unless>
+  <xacro:cab/>
+  <xacro:powertrain/>
+
+  <xacro:if value="${ifs}">
+    <!-- The IFS at the truck's track and ride height: wheel rate, damping and preload at the
+         coil-over through its motion ratio (about 0.6). -->
+    <xacro:property name="ifs_motion_ratio" value="0.6"/>
+    <xacro:property name="track" value="${front_track}"/>
+    <xacro:property name="wheel_radius" value="${z_front_wheel}"/>
+    <xacro:property name="spring_k" value="${front_spring_k / ifs_motion_ratio**2}"/>
+    <xacro:property name="damper_c" value="${front_axle_damping / ifs_motion_ratio**2}"/>
+    <xacro:property name="coilover_preload" value="${m_front_sprung * g / 2 / ifs_motion_ratio}"/>
+    <xacro:property name="rack_k" value="2e6"/>
+    <xacro:property name="rack_c" value="2e4"/>
+    <xacro:include filename="subsystems/ifs.xacro"/>
+    <xacro:ifs_front_axle parent="frame"/>
+    <xacro:macro name="ifs_tyre" params="side">
+      <truckdyn:tyre name="tyre_front_${side}" link="wheel_${side}" tir="${tir}" contact="${tyre_contact}"/>
+    </xacro:macro>
+    <xacro:ifs_tyre side="left"/>
+    <xacro:ifs_tyre side="right"/>
+  </xacro:if>
+  <xacro:unless value="${ifs}">
+    <xacro:rigid_front_axle/>
+  </xacro:unless>
+
+  <xacro:drive_axle/>
+  <xacro:fifth_wheel/>
+  <xacro:if value="$(arg semitrailer)">
+    <xacro:semitrailer/>
+  </xacro:if>
+  <xacro:unless value="$(arg semitrailer)">
+    <!-- Solo: the kingpin load as ballast on the fifth wheel. -->
+    <link name="ballast">
+      <xacro:inertial m="${m_kingpin}" cx="0" cy="0" cz="0.3" ixx="${m_kingpin/2}" iyy="${m_kingpin/2}" izz="${m_kingpin/2}"/>
+      <visual><origin xyz="0 0 0.3"/><geometry><box size="1 1 0.6"/></geometry></visual>
+    </link>
+    <joint name="ballast_weld" type="fixed"><parent link="fifth_wheel"/><child link="ballast"/></joint>
+  </xacro:unless>
+</robot>
