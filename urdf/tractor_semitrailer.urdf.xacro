@@ -19,6 +19,7 @@
   </xacro:if>
 
   <xacro:include filename="subsystems/data.xacro"/>
+  <xacro:include filename="subsystems/wheel.xacro"/>
   <xacro:include filename="subsystems/frame.xacro"/>
   <xacro:include filename="subsystems/cab.xacro"/>
   <xacro:include filename="subsystems/powertrain.xacro"/>
@@ -45,16 +46,13 @@
     <xacro:property name="wheel_radius" value="${z_front_wheel}"/>
     <xacro:property name="spring_k" value="${front_spring_k / ifs_motion_ratio**2}"/>
     <xacro:property name="damper_c" value="${front_axle_damping / ifs_motion_ratio**2}"/>
-    <xacro:property name="coilover_preload" value="${m_front_sprung * g / 2 / ifs_motion_ratio}"/>
+    <xacro:property name="coilover_preload" value="${(m_front_sprung + m_ifs_subframe) * g / 2 / ifs_motion_ratio}"/>
     <xacro:property name="rack_k" value="2e6"/>
     <xacro:property name="rack_c" value="2e4"/>
     <xacro:include filename="subsystems/ifs.xacro"/>
     <xacro:ifs_front_axle parent="frame"/>
-    <xacro:macro name="ifs_tyre" params="side">
-      <truckdyn:tyre name="tyre_front_${side}" link="wheel_${side}" tir="${tir}" contact="${tyre_contact}"/>
-    </xacro:macro>
-    <xacro:ifs_tyre side="left"/>
-    <xacro:ifs_tyre side="right"/>
+    <xacro:tyre name="tyre_front_left" link="wheel_left"/>
+    <xacro:tyre name="tyre_front_right" link="wheel_right"/>
   </xacro:if>
   <xacro:unless value="${ifs}">
     <xacro:rigid_front_axle/>

@@ -5,6 +5,7 @@
 //! bad input or an invalid model, 1 on a failed computation (e.g. divergence).
 
 mod comfort;
+mod compare;
 mod control;
 mod linearize;
 pub mod load_args;
@@ -49,6 +50,11 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Compare pairs of runs as the thesis's Table 2: Δ of Eq. (12), (A − B) / ½(A + B) × 100 %,
+    /// of the ISO 2631-1 weighted r.m.s. (m/s²) and its part above 4 Hz at every `[comfort]`
+    /// column, e.g. `compare ride_smooth_ifs.toml ride_smooth_rigid.toml ride_rough_ifs.toml
+    /// ride_rough_rigid.toml`.
+    Compare(compare::CompareArgs),
     /// Generate an ISO 8608 random road (one or two tracks) with bumps, potholes and steps:
     /// CSV `x_m,z_m` or `x_m,z_left_m,z_right_m` (m).
     Road(road::RoadArgs),
@@ -129,6 +135,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
         },
         Command::Run { scene, out } => run::run(&scene, out.as_deref()),
         Command::Road(a) => road::run(&a),
+        Command::Compare(a) => compare::run(&a),
         Command::Comfort(a) => comfort::comfort(&a),
         Command::Psd(a) => comfort::psd(&a),
         Command::Mount { tool } => mount::run(&tool),

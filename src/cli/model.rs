@@ -25,6 +25,52 @@ fn fmt3(v: &[f64]) -> String {
     format!("{:.4} {:.4} {:.4}", v[0], v[1], v[2])
 }
 
+/// The subsystems of a model written over several xacro files: per file (in order of first
+/// appearance) the links, their mass and the force elements it writes. Nothing for one file.
+fn subsystems(m: &Model, s: &mut String) {
+    let mut files: Vec<(&str, Vec<usize>, Vec<usize>)> = Vec::new();
+    fn slot<'a>(f: &'a str, files: &mut Vec<(&'a str, Vec<usize>, Vec<usize>)>) -> usize {
+        match files.iter().position(|e| e.0 == f) {
+            Some(i) => i,
+            None => {
+                files.push((f, Vec::new(), Vec::new()));
+                files.len() - 1
+            }
+        }
+    }
+    for (i, l) in m.links.iter().enumerate() {
+        let k = slot(&l.at.file, &mut files);
+        files[k].1.push(i);
+    }
+    for (i, e) in m.elements.iter().enumerate() {
+        let k = slot(&e.at.file, &mut files);
+        files[k].2.push(i);
+    }
+    if files.len() < 2 {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        "subsystems (the files that write links and force elements):"
+    );
+    for (f, links, elems) in &files {
+        let mass = links
+            .iter()
+            .filter_map(|&l| m.links[l].inertial.map(|i| i.mass))
+            .fold(0.0, |a, b| a + b);
+        let plural = |n: usize, w: &str| format!("{n} {w}{}", if n == 1 { "" } else { "s" });
+        let names: Vec<&str> = links.iter().map(|&l| m.links[l].name.as_str()).collect();
+        let _ = writeln!(
+            s,
+            "  {f}: {}, {mass:.3} kg, {}{}{}",
+            plural(links.len(), "link"),
+            plural(elems.len(), "force element"),
+            if names.is_empty() { "" } else { ": " },
+            names.join(", ")
+        );
+    }
+}
+
 /// The human-readable tree printed by `model check`.
 pub fn report(m: &Model) -> String {
     let mut s = String::new();
@@ -53,6 +99,7 @@ pub fn report(m: &Model) -> String {
         mob.redundant,
         mob.grubler
     );
+    subsystems(m, &mut s);
     let _ = writeln!(s, "tree:");
     let root_mass = m.links[m.root]
         .inertial

@@ -52,6 +52,7 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
     let comfort = scene.comfort(&rec)?;
     let summary = serde_json::json!({
         "scene": scene.file,
+        "label": scene.spec.comfort.as_ref().and_then(|c| c.label.clone()),
         "model": scene.model.source,
         "duration_s": sim_t,
         "dt_s": scene.spec.solver.dt_s,

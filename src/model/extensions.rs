@@ -377,6 +377,28 @@ fn model_dir(src: &Src, n: roxmltree::Node) -> std::path::PathBuf {
         .unwrap_or_default()
 }
 
+/// `dir` joined with `rel`, `a/b/../c` written `a/c` when both name the same file (file names in
+/// messages read best so; through a symbolic link they may differ, and then the path stays).
+fn join_clean(dir: &std::path::Path, rel: &str) -> std::path::PathBuf {
+    use std::path::Component;
+    let raw = dir.join(rel);
+    let mut out: Vec<Component> = Vec::new();
+    for c in raw.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    let clean: std::path::PathBuf = out.iter().collect();
+    match (std::fs::canonicalize(&raw), std::fs::canonicalize(&clean)) {
+        (Ok(a), Ok(b)) if a == b => clean,
+        _ => raw,
+    }
+}
+
 /// `<truckdyn:tyre name= link= tir= [contact=] [twin_spacing=] [relaxation_length_x=]
 /// [relaxation_length_y=] [low_speed_damping=] [mirror=]>` with an optional
 /// `<truckdyn:scaling LMUX=".." .../>` child.
@@ -399,7 +421,7 @@ fn tyre(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
     let name = req(src, n, "name")?.to_string();
     let link = validate::link_ref(src, model, n, req(src, n, "link")?, "link")?;
     let tir = req(src, n, "tir")?;
-    let mut params = TyreParams::read(&model_dir(src, n).join(tir))
+    let mut params = TyreParams::read(&join_clean(&model_dir(src, n), tir))
         .map_err(|e| err(src, n, format!("tir=\"{tir}\": {e}")))?;
     for c in n.children().filter(|c| c.is_element()) {
         if prefix_of(c) != Some("truckdyn") || c.tag_name().name() != "scaling" {
@@ -537,7 +559,7 @@ fn leaf_spring(src: &Src, n: roxmltree::Node) -> Result<LeafSpringSpec> {
     // Values from the TOML file (if any), then the attributes (which override it).
     let mut vals: std::collections::HashMap<String, Vec<f64>> = Default::default();
     if let Some(p) = n.attribute("params") {
-        let path = model_dir(src, n).join(p);
+        let path = join_clean(&model_dir(src, n), p);
         let text = crate::error::read_file(&path).map_err(|e| err(src, n, e.to_string()))?;
         let table: toml::Table = toml::from_str(&text)
             .map_err(|e| err(src, n, format!("params=\"{p}\": {}", e.message())))?;

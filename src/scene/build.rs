@@ -90,8 +90,15 @@ impl Scene {
             iterations: s.iterations,
             substeps: s.substeps,
             joints: s.joints,
+            pgs_iterations: s.pgs_iterations,
+            stabilization_iterations: s.stabilization_iterations,
+            warmstart_joints: s.warmstart_joints,
+            impulse_joints: s.impulse_joints.clone(),
             ..SolverSettings::default()
         };
+        for (i, n) in s.impulse_joints.iter().enumerate() {
+            self.joint(&format!("solver.impulse_joints[{i}]"), n)?;
+        }
         let mut initial = Vec::new();
         for (i, ic) in self.spec.initial.iter().enumerate() {
             let key = format!("initial[{i}]");

@@ -54,6 +54,10 @@ pub struct ComfortSection {
     /// Seconds at the start left out (the vehicle settling), s.
     #[serde(default)]
     pub settle_s: f64,
+    /// A short name for the run's condition (e.g. `smooth`), the column heading `truckdyn
+    /// compare` gives it; default: the scene file's stem.
+    #[serde(default)]
+    pub label: Option<String>,
 }
 
 /// `[vehicle]`: a road vehicle on free bodies.
@@ -114,6 +118,18 @@ pub struct SolverSection {
     /// `multibody` or `impulse`.
     #[serde(default = "default_joints")]
     pub joints: JointMode,
+    /// Gauss–Seidel sweeps in each solver iteration (Rapier's internal PGS iterations).
+    #[serde(default = "default_iterations")]
+    pub pgs_iterations: usize,
+    /// Position-stabilisation sweeps in each solver iteration (close loop-closure gaps).
+    #[serde(default = "default_iterations")]
+    pub stabilization_iterations: usize,
+    /// Warm-start impulse joints with the previous step's impulses.
+    #[serde(default)]
+    pub warmstart_joints: bool,
+    /// Tree joints that are impulse joints even with `joints = "multibody"`.
+    #[serde(default)]
+    pub impulse_joints: Vec<String>,
     /// Gravity vector, m/s².
     #[serde(default = "default_gravity")]
     pub gravity_m_s2: [f64; 3],
@@ -139,6 +155,10 @@ impl Default for SolverSection {
             iterations: default_iterations(),
             substeps: default_iterations(),
             joints: default_joints(),
+            pgs_iterations: default_iterations(),
+            stabilization_iterations: default_iterations(),
+            warmstart_joints: false,
+            impulse_joints: Vec::new(),
             gravity_m_s2: default_gravity(),
         }
     }

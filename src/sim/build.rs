@@ -258,6 +258,12 @@ impl Simulation {
         let mut params = IntegrationParameters {
             dt: settings.dt / settings.substeps as f64,
             num_solver_iterations: settings.iterations,
+            num_internal_pgs_iterations: settings.pgs_iterations.max(1),
+            num_internal_stabilization_iterations: settings.stabilization_iterations,
+            warmstart_joints: settings.warmstart_joints,
+            // Rapier caps body speeds at 400 m/s by default; a diverging run would then creep
+            // on at the cap instead of failing the divergence check. No cap: physics decides.
+            normalized_max_linear_velocity: f64::MAX,
             ..IntegrationParameters::default()
         };
         params.normalized_allowed_linear_error = settings.allowed_error_m;
@@ -304,6 +310,7 @@ impl Simulation {
             // Impulse joints where a multibody cannot go: Rapier's multibody has no two-angle
             // joint, and a multibody rooted on a kinematic (driven) body does not follow it.
             let use_impulse = settings.joints == JointMode::Impulse
+                || settings.impulse_joints.iter().any(|n| n == &j.name)
                 || j.kind == JointKind::Universal
                 || bodies[bp].kind == BodyKind::Kinematic;
             if use_impulse {

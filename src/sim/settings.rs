@@ -29,6 +29,20 @@ pub struct SolverSettings {
     pub joints: JointMode,
     /// Allowed constraint error before position correction kicks in, m.
     pub allowed_error_m: f64,
+    /// Rapier's Gauss–Seidel sweeps inside each solver iteration (its
+    /// `num_internal_pgs_iterations`, default 1).
+    pub pgs_iterations: usize,
+    /// Rapier's position-stabilisation sweeps inside each solver iteration (its
+    /// `num_internal_stabilization_iterations`, default 1): what closes loop-closure gaps
+    /// between bodies of very different masses without refreshing the force elements.
+    pub stabilization_iterations: usize,
+    /// Warm-start the impulse joints with the previous step's impulses (Rapier's
+    /// `warmstart_joints`, default off): faster convergence of stiff joint assemblies.
+    pub warmstart_joints: bool,
+    /// Tree joints mapped to Rapier impulse joints whatever `joints` says (by name): with
+    /// `joints = Multibody`, multibodies only where they pay (e.g. a suspension linkage) and
+    /// impulse joints between heavy subsystems (fifth wheel, kingpin).
+    pub impulse_joints: Vec<String>,
 }
 
 impl Default for SolverSettings {
@@ -40,6 +54,10 @@ impl Default for SolverSettings {
             substeps: 1,
             joints: JointMode::Multibody,
             allowed_error_m: 1e-9,
+            pgs_iterations: 1,
+            stabilization_iterations: 1,
+            warmstart_joints: false,
+            impulse_joints: Vec::new(),
         }
     }
 }

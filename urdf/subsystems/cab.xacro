@@ -7,7 +7,11 @@
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <xacro:macro name="cab">
     <link name="cab">
-      <xacro:inertial m="${m_cab}" cx="${x_cab}" cy="0" cz="${z_cab}" ixx="1300" iyy="1800" izz="1500"/>
+      <!-- m_cab is the cab with the seat and driver; the seat is a body of its own, so the
+           shell takes the rest, its centre placed so that the two together are at x_cab, z_cab. -->
+      <xacro:inertial m="${m_cab - m_seat}" cx="${(m_cab*x_cab - m_seat*seat_x) / (m_cab - m_seat)}"
+          cy="${-m_seat*seat_y / (m_cab - m_seat)}" cz="${(m_cab*z_cab - m_seat*seat_z) / (m_cab - m_seat)}"
+          ixx="1300" iyy="1800" izz="1500"/>
       <visual><origin xyz="0.15 0 2.35"/><geometry><box size="2.3 2.5 1.8"/></geometry></visual>
     </link>
     <joint name="cab_free" type="floating"><parent link="frame"/><child link="cab"/></joint>

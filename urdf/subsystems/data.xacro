@@ -31,7 +31,7 @@
   <xacro:property name="z_frame" value="0.95"/>
   <xacro:property name="m_fifth_wheel" value="200"/>       <!-- part of m_frame, a link of its own -->
   <xacro:property name="m_ifs_subframe" value="200"/>      <!-- IFS only: sprung at the front axle -->
-  <xacro:property name="m_cab" value="1400"/>
+  <xacro:property name="m_cab" value="1400"/>              <!-- trimmed cab with the seat and driver (m_seat) -->
   <xacro:property name="x_cab" value="0.10"/>
   <xacro:property name="z_cab" value="2.05"/>
   <xacro:property name="m_powertrain" value="1900"/>       <!-- the thesis's M_e -->
@@ -68,7 +68,7 @@
   <xacro:property name="cab_rear_kx" value="2.0e5"/>
   <xacro:property name="cab_rear_ky" value="6.0e4"/>
   <xacro:property name="cab_front_roll_k" value="40000"/>  <!-- front anti-roll bar, N m/rad -->
-  <xacro:property name="m_seat" value="110"/>
+  <xacro:property name="m_seat" value="110"/>              <!-- seat and driver, part of m_cab, a body of its own -->
   <xacro:property name="seat_k" value="9000"/>
   <xacro:property name="seat_c" value="600"/>
 
@@ -129,12 +129,5 @@
       <mass value="${m}"/>
       <inertia ixx="${ixx}" ixy="0" ixz="0" iyy="${iyy}" iyz="0" izz="${izz}"/>
     </inertial>
-  </xacro:macro>
-  <!-- A wheel link: frame at the wheel centre, y the spin axis. -->
-  <xacro:macro name="wheel" params="name m i_spin width">
-    <link name="${name}">
-      <inertial><mass value="${m}"/><inertia ixx="${i_spin/2 + m*width*width/12}" ixy="0" ixz="0" iyy="${i_spin}" iyz="0" izz="${i_spin/2 + m*width*width/12}"/></inertial>
-      <visual><origin rpy="${pi/2} 0 0"/><geometry><cylinder radius="${tyre_r0}" length="${width}"/></geometry></visual>
-    </link>
   </xacro:macro>
 </robot>

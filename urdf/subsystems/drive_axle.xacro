@@ -21,8 +21,7 @@
         <parent link="drive_axle"/><child link="wheel_drive_${side}"/>
         <origin xyz="0 ${s*drive_track/2} 0"/><axis xyz="0 1 0"/>
       </joint>
-      <truckdyn:tyre name="tyres_drive_${side}" link="wheel_drive_${side}" tir="../${tir}" contact="${tyre_contact}"
-          twin_spacing="${twin_spacing}"/>
+      <xacro:tyre name="tyres_drive_${side}" link="wheel_drive_${side}" twin="${twin_spacing}"/>
       <truckdyn:spring_damper name="drive_air_spring_${side}" stiffness="${drive_spring_k}" damping="0"
           preload="${m_drive_sprung*g/2}">
         <truckdyn:body_a link="drive_axle" xyz="-0.05 ${s*bellows_y} 0.10"/>

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Tractor frame: the ladder frame with everything sprung that is not the cab or the
      powertrain (rails, cross-members, tanks, batteries, cooling, bumper, after-treatment); the
-     fifth-wheel plate is a link of its own (fifth_wheel.xacro). `extra` adds mass at the front
+     fifth-wheel plate is a link of its own (the fifth_wheel macro of semitrailer.xacro). `extra` adds mass at the front
      axle (the IFS's sprung subframe and inner arm halves). -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:macro name="tractor_frame" params="extra:=0">

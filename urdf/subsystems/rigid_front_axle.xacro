@@ -40,7 +40,7 @@
         <parent link="knuckle_${side}"/><child link="wheel_front_${side}"/>
         <origin xyz="0 ${s*(front_track/2 - kingpin_y)} 0"/><axis xyz="0 1 0"/>
       </joint>
-      <truckdyn:tyre name="tyre_front_${side}" link="wheel_front_${side}" tir="../${tir}" contact="${tyre_contact}"/>
+      <xacro:tyre name="tyre_front_${side}" link="wheel_front_${side}"/>
       <truckdyn:leaf_spring name="front_leaf_${side}" rate="${front_spring_k}" friction="${front_leaf_friction}"
           beta="${front_leaf_beta}" preload="${m_front_sprung*g/2}"
           stiffness="${front_leaf_location}" location_damping="${front_leaf_location_damping}">

@@ -43,7 +43,7 @@
           <parent link="trailer_axle_${n}"/><child link="wheel_trailer_${n}_${side}"/>
           <origin xyz="0 ${s*trailer_track/2} 0"/><axis xyz="0 1 0"/>
         </joint>
-        <truckdyn:tyre name="tyre_trailer_${n}_${side}" link="wheel_trailer_${n}_${side}" tir="../${tir}" contact="${tyre_contact}"/>
+        <xacro:tyre name="tyre_trailer_${n}_${side}" link="wheel_trailer_${n}_${side}"/>
         <truckdyn:spring_damper name="trailer_air_spring_${n}_${side}" stiffness="${trailer_spring_k}" damping="0"
             preload="${m_tridem_sprung*g/6}">
           <truckdyn:body_a link="trailer_axle_${n}" xyz="-0.20 ${s*trailer_bellows_y} 0.10"/>

@@ -44,8 +44,8 @@
   </link>
   <link name="cab">
     <inertial>
-      <origin xyz="0.1 0 2.05"/>
-      <mass value="1400"/>
+      <origin xyz="0.13410852713178295 -0.04689922480620155 2.058527131782945"/>
+      <mass value="1290"/>
       <inertia ixx="1300" ixy="0" ixz="0" iyy="1800" iyz="0" izz="1500"/>
     </inertial>
     <visual>
@@ -296,7 +296,7 @@
     <drake:ball_constraint_p_BQ value="-0.25 0.0 0.15000000000000002"/>
   </drake:ball_constraint>
   <!-- Coil-over between the lower wishbone and the chassis. -->
-  <truckdyn:spring_damper damping="33333.333333333336" name="coilover_left" preload="51523.61196657183" stiffness="833333.3333333334">
+  <truckdyn:spring_damper damping="33333.333333333336" name="coilover_left" preload="53158.61196657183" stiffness="833333.3333333334">
     <truckdyn:body_a link="frame" xyz="0 0.7 1.0"/>
     <truckdyn:body_b link="lower_arm_left" xyz="0 0.3 0"/>
   </truckdyn:spring_damper>
@@ -413,12 +413,12 @@
     <drake:ball_constraint_p_BQ value="-0.25 -0.0 0.15000000000000002"/>
   </drake:ball_constraint>
   <!-- Coil-over between the lower wishbone and the chassis. -->
-  <truckdyn:spring_damper damping="33333.333333333336" name="coilover_right" preload="51523.61196657183" stiffness="833333.3333333334">
+  <truckdyn:spring_damper damping="33333.333333333336" name="coilover_right" preload="53158.61196657183" stiffness="833333.3333333334">
     <truckdyn:body_a link="frame" xyz="0 -0.7 1.0"/>
     <truckdyn:body_b link="lower_arm_right" xyz="0 -0.3 0"/>
   </truckdyn:spring_damper>
-  <truckdyn:tyre contact="tandem_cam" link="wheel_left" name="tyre_front_left" tir="tyres/CityBus_Pac02Tire.tir"/>
-  <truckdyn:tyre contact="tandem_cam" link="wheel_right" name="tyre_front_right" tir="tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:tyre contact="tandem_cam" link="wheel_left" name="tyre_front_left" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:tyre contact="tandem_cam" link="wheel_right" name="tyre_front_right" tir="../tyres/CityBus_Pac02Tire.tir"/>
   <link name="drive_axle">
     <inertial>
       <origin xyz="0 0 0"/>

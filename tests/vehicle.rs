@@ -1,0 +1,288 @@
+//! The tractor-semitrailer (urdf/tractor_semitrailer.urdf.xacro) in the Rapier world: static
+//! equilibrium on its ten tyres, loop closures, step-size convergence of the cab comfort figure,
+//! and the failure modes (divergence, bad scene).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use truckdyn::model::ElementKind;
+use truckdyn::scene::Scene;
+
+/// A scene on the shipped truck, written into `dir`.
+fn truck_scene(dir: &Path, args: &str, body: &str) -> PathBuf {
+    let model = common::repo("urdf/tractor_semitrailer.urdf.xacro");
+    let p = dir.join("truck.toml");
+    std::fs::write(
+        &p,
+        format!(
+            "model = {:?}\n[args]\n{args}\n{body}",
+            model.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    p
+}
+
+const SOLVER: &str = "[solver]\ndt_s = 0.001\njoints = \"impulse\"\niterations = 4\n";
+
+/// Standing on a flat road, the ten tyres carry the whole weight: the sum of their vertical
+/// forces, averaged over the last second of a 4 s settle, equals m g within 0.1 % (the weight
+/// itself is the model's total mass, 40.12 t IFS / 40.085 t rigid, times 9.81 m/s²). Loop
+/// closures stay closed meanwhile (the bound is what Rapier's impulse solver holds here at four
+/// iterations; see docs/vehicle.md).
+#[test]
+fn the_tyres_carry_the_weight_at_rest() {
+    for variant in ["ifs", "rigid"] {
+        let dir = tempfile::tempdir().unwrap();
+        let p = truck_scene(
+            dir.path(),
+            &format!("front_suspension = \"{variant}\""),
+            &format!("[run]\nduration_s = 4.0\n{SOLVER}"),
+        );
+        let scene = Scene::load(&p).unwrap();
+        let (mut sim, _) = scene.build().unwrap();
+        let weight = sim.model.total_mass() * 9.81;
+        let tyres: Vec<usize> = sim
+            .model
+            .elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| matches!(e.kind, ElementKind::Tyre(_)))
+            .map(|(i, _)| i)
+            .collect();
+        assert_eq!(tyres.len(), 10, "{variant}");
+        let fz = sim
+            .element_channels(tyres[0])
+            .iter()
+            .position(|c| c == "fz_n");
+        let fz = fz.unwrap();
+        let (mut sum, mut n, mut max_gap) = (0.0, 0, 0.0f64);
+        for step in 0..4000 {
+            sim.step().unwrap();
+            if step >= 3000 {
+                sum += tyres
+                    .iter()
+                    .map(|&e| sim.element_outputs(e)[fz])
+                    .sum::<f64>();
+                n += 1;
+            }
+            if step >= 50 {
+                for c in 0..sim.model.closures.len() {
+                    max_gap = max_gap.max(sim.closure_error(c));
+                }
+            }
+        }
+        let mean = sum / n as f64;
+        println!(
+            "{variant}: tyre forces {mean:.1} N, weight {weight:.1} N ({:+.4} %), closure gap {max_gap:.2e} m",
+            (mean / weight - 1.0) * 100.0
+        );
+        assert!(
+            (mean / weight - 1.0).abs() < 1e-3,
+            "{variant}: {mean} vs {weight}"
+        );
+        assert!(max_gap < 2e-4, "{variant}: {max_gap}");
+    }
+}
+
+/// The axle loads are those the data sheet states (docs/vehicle.md): the tyre forces per axle
+/// at rest against the lever-rule statics of subsystems/data.xacro, 7.1 / 11.5 / 21.4 t, within
+/// 0.5 % (the IFS variant is 10 kg heavier at the front than the rigid axle the statics
+/// assume: 7.11 t; the rest is the settling left after 2 s).
+#[test]
+fn axle_loads_match_the_statics() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = truck_scene(
+        dir.path(),
+        "",
+        &format!("[run]\nduration_s = 3.0\n{SOLVER}"),
+    );
+    let scene = Scene::load(&p).unwrap();
+    let (mut sim, _) = scene.build().unwrap();
+    let tyre = |prefix: &str| -> Vec<usize> {
+        sim.model
+            .elements
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| matches!(e.kind, ElementKind::Tyre(_)) && e.name.starts_with(prefix))
+            .map(|(i, _)| i)
+            .collect()
+    };
+    let groups = [
+        tyre("tyre_front"),
+        tyre("tyres_drive"),
+        tyre("tyre_trailer"),
+    ];
+    let mut sums = [0.0; 3];
+    let mut n = 0;
+    for step in 0..3000 {
+        sim.step().unwrap();
+        if step >= 2000 {
+            for (g, s) in groups.iter().zip(sums.iter_mut()) {
+                *s += g.iter().map(|&e| sim.element_outputs(e)[2]).sum::<f64>();
+            }
+            n += 1;
+        }
+    }
+    let want_t = [7.1, 11.5, 21.4];
+    let loads: Vec<f64> = sums.iter().map(|s| s / n as f64 / 9.81 / 1000.0).collect();
+    println!("axle loads {loads:.3?} t (data sheet {want_t:?} t)");
+    for (i, &t) in loads.iter().enumerate() {
+        assert!((t / want_t[i] - 1.0).abs() < 0.005, "axle {i}: {t} t");
+    }
+}
+
+/// Halving the step changes the cab's ISO 2631-1 weighted r.m.s. (B-pillar vertical, 80 km/h,
+/// class-C road) by less than 1 %: the figure is converged in the step at the scenes' 1 ms.
+#[test]
+fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
+    let mut scene = Scene::load(&common::repo("scenes/ride_rough_ifs.toml")).unwrap();
+    scene.spec.run.duration_s = 8.0;
+    if let Some(c) = &mut scene.spec.comfort {
+        c.settle_s = 2.0;
+    }
+    let figure = |scene: &Scene| {
+        let rec = scene.run(&mut |_| {}).unwrap();
+        let f = scene.comfort(&rec).unwrap();
+        f.iter()
+            .find(|(c, _, _)| c == "b_pillar_z_m_s2")
+            .map(|(_, _, f)| f.weighted_rms_m_s2)
+            .unwrap()
+    };
+    let a = figure(&scene);
+    scene.spec.solver.dt_s = 0.0005;
+    let b = figure(&scene);
+    println!("B-pillar z weighted r.m.s.: {a:.5} m/s² at 1 ms, {b:.5} at 0.5 ms");
+    assert!(a > 0.05, "{a}");
+    assert!((a / b - 1.0).abs() < 0.01, "{a} vs {b}");
+}
+
+/// `model check` lists the subsystems (one per xacro file), the elements with their kinds and
+/// both front-axle variants' DoF; a wrong argument value fails with exit code 2 naming it.
+#[test]
+fn model_check_lists_subsystems_and_refuses_a_bad_variant() {
+    let exe = env!("CARGO_BIN_EXE_truckdyn");
+    let model = common::repo("urdf/tractor_semitrailer.urdf.xacro");
+    let o = std::process::Command::new(exe)
+        .args([
+            "model",
+            "check",
+            model.to_str().unwrap(),
+            "--arg",
+            "front_suspension=rigid",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    let out = String::from_utf8_lossy(&o.stdout);
+    for want in [
+        "subsystems/rigid_front_axle.xacro: 5 links",
+        "subsystems/semitrailer.xacro: 5 links, 31498.000 kg",
+        "front_leaf_left [leaf_spring]",
+        "engine_mount_front [mount]",
+        "tyres_drive_left [tyre]",
+        "degrees of freedom: 72 (tree), 66",
+    ] {
+        assert!(out.contains(want), "{want} in\n{out}");
+    }
+    let o = std::process::Command::new(exe)
+        .args([
+            "model",
+            "check",
+            model.to_str().unwrap(),
+            "--arg",
+            "front_suspension=beam",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("front_suspension must be ifs or rigid, not beam"),
+        "{err}"
+    );
+}
+
+/// A cab spring a million times too stiff for the 1 ms step diverges (explicit force elements):
+/// exit code 1, the message names the time and the body; an unknown joint in the speed controller is a scene error (exit 2) naming the key.
+#[test]
+fn divergence_and_bad_scenes_fail_with_their_exit_codes() {
+    let exe = env!("CARGO_BIN_EXE_truckdyn");
+    let dir = tempfile::tempdir().unwrap();
+    let p = truck_scene(
+        dir.path(),
+        "semitrailer = \"false\"",
+        &format!("[set]\ncab_front_k = 3.5e10\n[run]\nduration_s = 2.0\n{SOLVER}"),
+    );
+    let o = std::process::Command::new(exe)
+        .args(["run", p.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("diverged at t = ") && err.contains("link \""),
+        "{err}"
+    );
+    let p = truck_scene(
+        dir.path(),
+        "",
+        "[run]\nduration_s = 0.1\n[vehicle]\nspeed_m_s = 10.0\n[vehicle.speed_control]\njoints = [\"no_such_joint\"]\nlink = \"frame\"\nkp_n_m_s = 1.0\nki_n_m = 0.0\nmax_torque_n_m = 1.0\n",
+    );
+    let o = std::process::Command::new(exe)
+        .args(["run", p.to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("no_such_joint") && err.contains("speed_control"),
+        "{err}"
+    );
+}
+
+/// `truckdyn compare` on two earlier runs' summaries prints Eq. (12) in the Table 2 layout.
+#[test]
+fn compare_reads_run_summaries() {
+    let exe = env!("CARGO_BIN_EXE_truckdyn");
+    let dir = tempfile::tempdir().unwrap();
+    let mut paths = Vec::new();
+    for (name, z, z4) in [("a", 0.8, 0.3), ("b", 1.0, 0.5)] {
+        let d = dir.path().join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        let p = d.join("summary.json");
+        std::fs::write(
+            &p,
+            format!(
+                r#"{{"label": "smooth", "comfort": [{{"column": "b_pillar_z_m_s2", "figures": {{"weighted_rms_m_s2": {z}, "weighted_rms_above_4hz_m_s2": {z4}}}}}]}}"#
+            ),
+        )
+        .unwrap();
+        paths.push(p);
+    }
+    let o = std::process::Command::new(exe)
+        .arg("compare")
+        .args(&paths)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let out = String::from_utf8_lossy(&o.stdout);
+    // (0.8 − 1.0) / 0.9 = −22.2 %, (0.3 − 0.5) / 0.4 = −50.0 %.
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("b_pillar_z_m_s2"))
+        .unwrap();
+    let cells: Vec<&str> = row.split_whitespace().collect();
+    assert_eq!(cells[1..], ["-22.2", "-50.0"], "{out}");
+    let o = std::process::Command::new(exe)
+        .arg("compare")
+        .arg(&paths[0])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+}
