@@ -286,3 +286,46 @@ fn compare_reads_run_summaries() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// The attitude probe gives ISO 8855 Cardan angles (yaw, then pitch, then roll — URDF's rpy
+/// order): a free body placed with rpy = (0.1, 0.2, 0.3) rad reads exactly those angles, and
+/// relative to a body turned by the same yaw alone it reads (0.1, 0.2, 0).
+#[test]
+fn attitude_probe_reads_cardan_angles() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = |name: &str, rpy: &str| {
+        format!(
+            r#"<link name="{name}"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<joint name="{name}_free" type="floating"><parent link="world"/><child link="{name}"/><origin rpy="{rpy}"/></joint>"#
+        )
+    };
+    std::fs::write(
+        dir.path().join("m.urdf"),
+        format!(
+            "<robot name=\"r\"><link name=\"world\"/>{}{}</robot>",
+            body("a", "0.1 0.2 0.3"),
+            body("b", "0 0 0.3")
+        ),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("s.toml"),
+        "model = \"m.urdf\"\n[run]\nduration_s = 0.01\n[solver]\ngravity_m_s2 = [0.0, 0.0, 0.0]\n\
+         [[probes]]\nname = \"a\"\ntype = \"attitude\"\nlink = \"a\"\n\
+         [[probes]]\nname = \"ab\"\ntype = \"attitude\"\nlink = \"a\"\nrelative_to = \"b\"\n",
+    )
+    .unwrap();
+    let scene = Scene::load(&dir.path().join("s.toml")).unwrap();
+    let rec = scene.run(&mut |_| {}).unwrap();
+    let last = |c: &str| *rec.column(c).unwrap().last().unwrap();
+    for (c, want) in [
+        ("a_roll_rad", 0.1),
+        ("a_pitch_rad", 0.2),
+        ("a_yaw_rad", 0.3),
+        ("ab_roll_rad", 0.1),
+        ("ab_pitch_rad", 0.2),
+        ("ab_yaw_rad", 0.0),
+    ] {
+        assert!((last(c) - want).abs() < 1e-12, "{c}: {}", last(c));
+    }
+}

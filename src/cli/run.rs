@@ -32,11 +32,11 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
             b.set_position((f * 1000.0) as u64);
         }
     };
-    let rec = scene.run_with_poses(&mut progress);
+    let rec = scene.run_profiled(&mut progress);
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let (rec, poses) = rec?;
+    let (rec, poses, timings) = rec?;
     let wall = start.elapsed().as_secs_f64();
     let sim_t = scene.spec.run.duration_s;
     eprintln!(
@@ -44,12 +44,14 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         sim_t / wall.max(1e-9),
         rec.rows.len()
     );
+    eprintln!("{}", timings.summary());
     let stats: serde_json::Map<String, serde_json::Value> = rec
         .stats()
         .into_iter()
         .map(|(k, v)| (k, serde_json::to_value(v).unwrap_or_default()))
         .collect();
     let comfort = scene.comfort(&rec)?;
+    let transient = scene.transient(&rec)?;
     let summary = serde_json::json!({
         "scene": scene.file,
         "label": scene.spec.comfort.as_ref().and_then(|c| c.label.clone()),
@@ -58,13 +60,23 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         "dt_s": scene.spec.solver.dt_s,
         "steps": (sim_t / scene.spec.solver.dt_s).round() as u64,
         "wall_time_s": wall,
+        "timings": timings,
         "columns": stats,
         "comfort": comfort
             .iter()
             .map(|(c, a, f)| serde_json::json!({"column": c, "axis": a.to_string(), "weighting": crate::analysis::comfort::weighting_for(*a).name(), "figures": f}))
             .collect::<Vec<_>>(),
+        "transient": transient
+            .iter()
+            .map(|(c, f)| serde_json::json!({"column": c, "figures": f}))
+            .collect::<Vec<_>>(),
     });
-    let comfort_table = comfort_table(&comfort, scene.spec.comfort.as_ref().map(|c| c.settle_s));
+    let mut comfort_table =
+        comfort_table(&comfort, scene.spec.comfort.as_ref().map(|c| c.settle_s));
+    if let Some(tr) = &scene.spec.transient {
+        let t = transient_table(&transient, tr.from_s, tr.band);
+        comfort_table = Some(comfort_table.unwrap_or_default() + &t);
+    }
     match scene.out_dir(out) {
         Some(dir) => {
             super::create_dir(&dir)?;
@@ -94,6 +106,35 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The transient table `truckdyn run` prints after the comfort table.
+fn transient_table(
+    rows: &[(String, crate::analysis::transient::TransientFigures)],
+    from_s: f64,
+    band: f64,
+) -> String {
+    use std::fmt::Write;
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "Transient response from t = {from_s} s (settling into ±{:.0} % of the peak deviation around the final value)",
+        band * 100.0
+    );
+    let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
+    let _ = writeln!(
+        t,
+        "{:<w$}  final_value   peak_dev  peak_time_s  settling_s  rms_dev",
+        "column"
+    );
+    for (c, f) in rows {
+        let _ = writeln!(
+            t,
+            "{c:<w$}  {:>11.4e}  {:>9.3e}  {:>11.3}  {:>10.3}  {:>7.2e}",
+            f.final_value, f.peak_deviation, f.peak_time_s, f.settling_time_s, f.rms_deviation
+        );
+    }
+    t
 }
 
 /// The comfort table `truckdyn run` prints (stdout with `--out`, else stderr after the CSV).

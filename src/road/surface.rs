@@ -109,7 +109,31 @@ impl ProfileSurface {
 
 impl Surface for ProfileSurface {
     fn height(&self, x: f64, y: f64) -> f64 {
-        self.height_slope(x, y).0
+        // height_slope without the slopes: the tandem cams sample heights only, tens of
+        // times per tyre and step.
+        let tracks = &self.profile.tracks;
+        if tracks.is_empty() || self.profile.x.is_empty() {
+            return 0.0;
+        }
+        let (i, f, _) = self.locate(x - self.x0);
+        let at = |z: &[f64]| match z.len() {
+            0 => 0.0,
+            1 => z[0],
+            _ => z[i] + f * (z[i + 1] - z[i]),
+        };
+        let zl = at(&tracks[0]);
+        if tracks.len() == 1 {
+            return zl;
+        }
+        let zr = at(&tracks[1]);
+        let u = (y - self.y_right) / (self.y_left - self.y_right);
+        if u <= 0.0 {
+            zr
+        } else if u >= 1.0 {
+            zl
+        } else {
+            zr + u * (zl - zr)
+        }
     }
 
     fn height_slope(&self, x: f64, y: f64) -> (f64, f64, f64) {
@@ -157,6 +181,31 @@ mod tests {
         // Sample points exactly.
         for (x, zl) in [(10.0, 0.0), (11.0, 0.1), (12.0, 0.1)] {
             assert!((s.height(x, 1.0) - zl).abs() < 1e-15, "{x}");
+        }
+    }
+
+    #[test]
+    fn height_is_the_height_of_height_slope() {
+        // The fast path gives bit for bit the same heights, inside, between the tracks, on
+        // them, beyond them and beyond the ends, for one and for two tracks.
+        let x: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
+        let zl: Vec<f64> = x.iter().map(|v| (3.0 * v).sin() * 0.01).collect();
+        let zr: Vec<f64> = x.iter().map(|v| (2.0 * v).cos() * 0.01).collect();
+        for tracks in [vec![zl.clone()], vec![zl, zr]] {
+            let s = ProfileSurface::new(
+                Profile {
+                    x: x.clone(),
+                    tracks,
+                },
+                -3.0,
+                1.0,
+                -1.0,
+            );
+            for k in 0..5000 {
+                let px = -4.0 + k as f64 * 0.00291;
+                let py = -1.5 + (k % 31) as f64 * 0.1;
+                assert_eq!(s.height(px, py), s.height_slope(px, py).0, "{px} {py}");
+            }
         }
     }
 }

@@ -257,6 +257,14 @@ impl Scene {
             };
             let point = Point3::from(p.point.unwrap_or([0.0; 3]));
             let kind = match p.kind.as_str() {
+                "attitude" => {
+                    let link = self.link(&key, &need(&p.link, "link")?)?;
+                    let relative_to = match &p.relative_to {
+                        Some(n) => Some(self.link(&key, n)?),
+                        None => None,
+                    };
+                    ProbeKind::Attitude { link, relative_to }
+                }
                 "position" | "velocity" | "acceleration" | "pose" => {
                     let link = self.link(&key, &need(&p.link, "link")?)?;
                     match p.kind.as_str() {

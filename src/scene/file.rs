@@ -43,6 +43,33 @@ pub struct SceneFile {
     pub vehicle: Option<VehicleSection>,
     /// ISO 2631-1 comfort figures `truckdyn run` prints after the run.
     pub comfort: Option<ComfortSection>,
+    /// Transient figures (peak, settling time) of columns after an event.
+    pub transient: Option<TransientSection>,
+}
+
+/// `[transient]`: the response of columns to an event (a bump): peak deviation from the final
+/// value, its time, the settling time into a band, the r.m.s. deviation.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TransientSection {
+    /// Any recorded columns (e.g. `cab_roll_rad`).
+    pub columns: Vec<String>,
+    /// Time of the event, s: figures from here on.
+    #[serde(default)]
+    pub from_s: f64,
+    /// Settling band as a fraction of the peak deviation (default 0.1).
+    #[serde(default = "default_band")]
+    pub band: f64,
+    /// Window at the end of the run whose mean is the final value, s (default 1).
+    #[serde(default = "default_final_window")]
+    pub final_window_s: f64,
+}
+
+fn default_band() -> f64 {
+    0.1
+}
+fn default_final_window() -> f64 {
+    1.0
 }
 
 /// `[comfort]`: acceleration columns whose ISO 2631-1 figures `truckdyn run` reports.
@@ -220,7 +247,8 @@ pub enum InputSection {
 pub struct ProbeSection {
     /// Column prefix.
     pub name: String,
-    /// position, velocity, acceleration, joint, element, closure_gap, closure_reaction, joint_reaction.
+    /// position, velocity, acceleration, pose, attitude, joint, element, closure_gap,
+    /// closure_reaction, joint_reaction.
     #[serde(rename = "type")]
     pub kind: String,
     /// Link (point probes).
@@ -235,4 +263,6 @@ pub struct ProbeSection {
     pub closure: Option<String>,
     /// Axes of vector probes, e.g. "z" (default "xyz").
     pub axes: Option<String>,
+    /// Attitude probes: the angles relative to this link's frame (default: the world).
+    pub relative_to: Option<String>,
 }

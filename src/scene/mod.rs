@@ -148,6 +148,41 @@ impl Scene {
         )
     }
 
+    /// The `[transient]` figures of a recorded run: (column, figures) per column.
+    pub fn transient(
+        &self,
+        rec: &Recorder,
+    ) -> Result<Vec<(String, crate::analysis::transient::TransientFigures)>> {
+        let Some(c) = &self.spec.transient else {
+            return Ok(Vec::new());
+        };
+        let t = rec.column("t_s").unwrap_or_default();
+        let mut out = Vec::new();
+        for (i, col) in c.columns.iter().enumerate() {
+            let key = format!("transient.columns[{i}]");
+            let x = rec.column(col).ok_or_else(|| {
+                self.err(
+                    &key,
+                    format!(
+                        "no column `{col}` (the probes give: {})",
+                        rec.columns.join(", ")
+                    ),
+                )
+            })?;
+            let f = crate::analysis::transient::figures(
+                col,
+                &t,
+                &x,
+                c.from_s,
+                c.band,
+                c.final_window_s,
+            )
+            .map_err(|e| self.err(&key, e.to_string()))?;
+            out.push((col.clone(), f));
+        }
+        Ok(out)
+    }
+
     /// The `[comfort]` figures of a recorded run: (column, axis, figures) per column.
     pub fn comfort(
         &self,
@@ -203,13 +238,23 @@ impl Scene {
     /// `t_s, <link>_x_m, <link>_y_m, <link>_z_m, <link>_qw, <link>_qx, <link>_qy, <link>_qz`
     /// for every link, then `<element>_line_force_n` for every force element).
     pub fn run_with_poses(&self, progress: &mut dyn FnMut(f64)) -> Result<(Recorder, Recorder)> {
+        self.run_profiled(progress).map(|(r, p, _)| (r, p))
+    }
+
+    /// [`Scene::run_with_poses`] with the step loop's clock on: also where the time went.
+    pub fn run_profiled(
+        &self,
+        progress: &mut dyn FnMut(f64),
+    ) -> Result<(Recorder, Recorder, crate::sim::StepTimings)> {
         let (mut sim, mut probes) = self.build()?;
-        run_with_poses(
+        sim.set_profiling(true);
+        let (rec, poses) = run_with_poses(
             &mut sim,
             &mut probes,
             self.spec.run.duration_s,
             self.spec.run.output_dt_s,
             progress,
-        )
+        )?;
+        Ok((rec, poses, sim.timings()))
     }
 }

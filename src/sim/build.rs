@@ -408,6 +408,13 @@ impl Simulation {
             speed_control,
             snap: Vec::new(),
             prev_vel: Vec::new(),
+            is_tyre: model
+                .elements
+                .iter()
+                .map(|e| matches!(e.kind, crate::model::ElementKind::Tyre(_)))
+                .collect(),
+            timings: super::StepTimings::default(),
+            profiling: false,
             t: 0.0,
             steps: 0,
             model,

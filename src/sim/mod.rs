@@ -10,9 +10,11 @@ pub mod replay;
 pub mod run;
 mod settings;
 pub mod signal;
+mod timings;
 pub mod world;
 
 pub use inputs::{Driver, InitialJoint, JointTorque, Load, Setup, SpeedControl};
 pub use settings::{JointMode, SolverSettings};
 pub use signal::Signal;
+pub use timings::StepTimings;
 pub use world::Simulation;

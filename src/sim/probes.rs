@@ -60,6 +60,15 @@ pub enum ProbeKind {
         /// Link index.
         link: usize,
     },
+    /// Roll, pitch and yaw of a link frame (ISO 8855 Cardan angles: yaw about z, then pitch
+    /// about the new y, then roll about the new x; pitch positive nose down), rad, in the world
+    /// or relative to another link's frame.
+    Attitude {
+        /// Link index.
+        link: usize,
+        /// Reference link (`None`: the world).
+        relative_to: Option<usize>,
+    },
     /// Force of an element along the line between its attachment points, N (compression
     /// positive); `poses.csv` records it so that a replay colours the elements.
     LineForce {
@@ -151,6 +160,10 @@ impl Probe {
                 .iter()
                 .map(|c| format!("{}_{c}", self.name))
                 .collect(),
+            ProbeKind::Attitude { .. } => ["roll_rad", "pitch_rad", "yaw_rad"]
+                .iter()
+                .map(|c| format!("{}_{c}", self.name))
+                .collect(),
             ProbeKind::ClosureReaction { .. } | ProbeKind::JointReaction { .. } => {
                 ["fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm"]
                     .iter()
@@ -172,6 +185,14 @@ impl Probe {
             }
         }
         Ok(())
+    }
+
+    /// Follows the state over a step without sampling (what an acceleration probe
+    /// differentiates); call after every step that is not sampled.
+    pub fn advance(&mut self, sim: &Simulation) {
+        if let ProbeKind::Acceleration { link, point } = &self.kind {
+            self.prev_vel = Some(sim.point_state(*link, point).1);
+        }
     }
 
     /// Samples the probe (call once per step, after the step), appending to `out`.
@@ -205,6 +226,14 @@ impl Probe {
                 out.extend(f.iter().chain(m.iter()));
             }
             ProbeKind::LineForce { element } => out.push(sim.element_line_force(*element)),
+            ProbeKind::Attitude { link, relative_to } => {
+                let mut r = sim.link_pose(*link).rotation;
+                if let Some(b) = relative_to {
+                    r = sim.link_pose(*b).rotation.inverse() * r;
+                }
+                let (roll, pitch, yaw) = r.euler_angles();
+                out.extend([roll, pitch, yaw]);
+            }
             ProbeKind::Pose { link } => {
                 let p = sim.link_pose(*link);
                 let q = p.rotation.quaternion();

@@ -25,8 +25,8 @@ fn sample_row(
     Ok(())
 }
 
-/// Steps `sim` for `duration` seconds, sampling `probes` every step and recording every
-/// `output_dt` seconds (every step when `None`). Fails on divergence or a non-finite probe.
+/// Steps `sim` for `duration` seconds, sampling `probes` and recording them every `output_dt`
+/// seconds (every step when `None`; acceleration probes follow every step). Fails on divergence or a non-finite probe.
 pub fn run_simulation(
     sim: &mut Simulation,
     probes: &mut [Probe],
@@ -60,14 +60,25 @@ pub fn run_simulation(
     rec.rows.push(row.clone());
     for k in 1..=n_steps {
         sim.step()?;
-        sample_row(sim, probes, &mut row, &rec.columns)?;
-        if k == 1 {
-            for &c in &accel_cols {
-                rec.rows[0][c] = row[c];
+        let t0 = sim.profiling().then(std::time::Instant::now);
+        if k == 1 || k % every == 0 {
+            sample_row(sim, probes, &mut row, &rec.columns)?;
+            if k == 1 {
+                for &c in &accel_cols {
+                    rec.rows[0][c] = row[c];
+                }
+            }
+            if k % every == 0 {
+                rec.rows.push(row.clone());
+            }
+        } else {
+            // Between output rows only what differentiates over a step needs the state.
+            for p in probes.iter_mut() {
+                p.advance(sim);
             }
         }
-        if k % every == 0 {
-            rec.rows.push(row.clone());
+        if let Some(t0) = t0 {
+            sim.add_probe_time(t0.elapsed().as_secs_f64());
         }
         if k % 1000 == 0 {
             progress(k as f64 / n_steps as f64);

@@ -90,9 +90,34 @@ pub struct Simulation {
     pub(super) prev_vel: Vec<(Vector3<f64>, Vector3<f64>)>,
     pub(super) t: f64,
     pub(super) steps: u64,
+    /// Whether element `i` is a tyre (timed apart).
+    pub(super) is_tyre: Vec<bool>,
+    pub(super) timings: super::StepTimings,
+    pub(super) profiling: bool,
 }
 
 impl Simulation {
+    /// Wall time spent so far per phase of the step loop (zeros unless profiling is on).
+    pub fn timings(&self) -> super::StepTimings {
+        self.timings
+    }
+
+    /// Turns the per-phase clock on or off (off by default; on, it costs about 25 ns per force
+    /// element and step).
+    pub fn set_profiling(&mut self, on: bool) {
+        self.profiling = on;
+    }
+
+    /// Whether the per-phase clock runs.
+    pub fn profiling(&self) -> bool {
+        self.profiling
+    }
+
+    /// Adds probe time measured by a run loop.
+    pub fn add_probe_time(&mut self, s: f64) {
+        self.timings.probes_s += s;
+    }
+
     /// The speed controller's last total drive torque, N m (`None` without one).
     pub fn drive_torque(&self) -> Option<f64> {
         self.speed_control.as_ref().map(|s| s.torque)
@@ -101,11 +126,16 @@ impl Simulation {
     /// Advances the world by one step `dt`: `substeps` times prescribed motions, element
     /// forces, loads and a Rapier step of `dt / substeps`.
     pub fn step(&mut self) -> Result<()> {
+        let t0 = self.profiling.then(std::time::Instant::now);
         self.run_controllers();
+        if let Some(t0) = t0 {
+            self.timings.other_s += t0.elapsed().as_secs_f64();
+        }
         for _ in 0..self.settings.substeps {
             self.substep()?;
         }
         self.steps += 1;
+        self.timings.steps += 1;
         // No drift from summing sub-steps: the time is the step count times the step.
         self.t = self.steps as f64 * self.settings.dt;
         self.check_state()
@@ -128,6 +158,7 @@ impl Simulation {
         // 2. Forces.
         self.apply_forces(h)?;
         // 3. Rapier.
+        let t0 = self.profiling.then(std::time::Instant::now);
         self.pipeline.step(
             self.gravity,
             &self.params,
@@ -143,6 +174,9 @@ impl Simulation {
             &(),
             &(),
         );
+        if let Some(t0) = t0 {
+            self.timings.rapier_s += t0.elapsed().as_secs_f64();
+        }
         self.t = t_next;
         Ok(())
     }
@@ -150,6 +184,7 @@ impl Simulation {
     /// Resets body forces and applies element forces and loads for the current state; element
     /// internal states advance by `dt` (0 at start-up: outputs refreshed, state unchanged).
     pub(super) fn apply_forces(&mut self, dt: f64) -> Result<()> {
+        let mut clock = self.profiling.then(std::time::Instant::now);
         for b in &self.bodies {
             if b.kind == BodyKind::Dynamic {
                 let rb = &mut self.rigid_bodies[b.handle];
@@ -185,6 +220,11 @@ impl Simulation {
                 w: wc,
             });
         }
+        if let Some(c) = clock.as_mut() {
+            let now = std::time::Instant::now();
+            self.timings.other_s += (now - *c).as_secs_f64();
+            *c = now;
+        }
         for (i, spec) in self.model.elements.iter().enumerate() {
             let state = |a: &Attachment| {
                 let bi = self.link_body[a.link];
@@ -219,6 +259,16 @@ impl Simulation {
                 let rb = &mut self.rigid_bodies[b.handle];
                 rb.add_force_at_point(to_rapier(&wr.force), to_rapier(&p), true);
                 rb.add_torque(to_rapier(&wr.torque), true);
+            }
+            if let Some(c) = clock.as_mut() {
+                let now = std::time::Instant::now();
+                let spent = (now - *c).as_secs_f64();
+                *c = now;
+                if self.is_tyre[i] {
+                    self.timings.tyres_s += spent;
+                } else {
+                    self.timings.elements_s += spent;
+                }
             }
         }
         for jt in &self.torques {
@@ -261,6 +311,9 @@ impl Simulation {
             let rb = &mut self.rigid_bodies[b.handle];
             let p = pose_from_rapier(rb.position()) * self.link_offset[l.link] * l.point;
             rb.add_force_at_point(to_rapier(&f), to_rapier(&p.coords), false);
+        }
+        if let Some(c) = clock {
+            self.timings.other_s += c.elapsed().as_secs_f64();
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Heavy-truck individual front suspension (IFS): both double-wishbone corners written once by
-     the `corner` macro (mirrored with reflect = -1), sharing one steering rack, on the link
+     the `upper_arm` and `corner` macros (mirrored with reflect = -1), sharing one steering rack, on the link
      `parent` (the chassis or the tractor frame). Included by urdf/ifs_front_axle.urdf.xacro
      (the axle alone) and urdf/tractor_semitrailer.urdf.xacro; a file that includes it may set
      any design parameter first (they are defined with default=).
@@ -48,6 +48,18 @@
     </inertial>
   </xacro:macro>
 
+  <xacro:macro name="upper_arm" params="side reflect parent">
+    <link name="upper_arm_${side}">
+      <xacro:ifs_box_inertial m="25" x="0.25" y="${ubj_y - uca_inner_y}" z="0.06"/>
+      <visual><origin xyz="${ubj_x/2} ${reflect*(ubj_y - uca_inner_y)/2} 0"/>
+        <geometry><box size="0.25 ${ubj_y - uca_inner_y} 0.04"/></geometry></visual>
+    </link>
+    <joint name="upper_arm_${side}_pivot" type="revolute">
+      <parent link="${parent}"/><child link="upper_arm_${side}"/>
+      <origin xyz="0 ${reflect*uca_inner_y} ${uca_inner_z}"/><axis xyz="1 0 0"/>
+      <limit lower="-0.6" upper="0.6" effort="0" velocity="0"/>
+    </joint>
+  </xacro:macro>
   <xacro:macro name="corner" params="side reflect parent">
     <!-- Lower wishbone: pivots about the chassis x axis at its inner point. -->
     <link name="lower_arm_${side}">
@@ -61,20 +73,11 @@
       <limit lower="-0.6" upper="0.6" effort="0" velocity="0"/>
     </joint>
 
-    <link name="upper_arm_${side}">
-      <xacro:ifs_box_inertial m="25" x="0.25" y="${ubj_y - uca_inner_y}" z="0.06"/>
-      <visual><origin xyz="${ubj_x/2} ${reflect*(ubj_y - uca_inner_y)/2} 0"/>
-        <geometry><box size="0.25 ${ubj_y - uca_inner_y} 0.04"/></geometry></visual>
-    </link>
-    <joint name="upper_arm_${side}_pivot" type="revolute">
-      <parent link="${parent}"/><child link="upper_arm_${side}"/>
-      <origin xyz="0 ${reflect*uca_inner_y} ${uca_inner_z}"/><axis xyz="1 0 0"/>
-      <limit lower="-0.6" upper="0.6" effort="0" velocity="0"/>
-    </joint>
-
     <!-- Knuckle on the lower ball joint (a tree ball joint, `type="ball"` alias of Drake's). -->
     <link name="knuckle_${side}">
-      <xacro:ifs_box_inertial m="80" x="0.15" y="0.15" z="0.45"/>
+      <!-- Knuckle with hub and brake: centre of mass out at the spindle (0.1 m outboard, 0.2 m
+           above the lower ball joint), the inertia of a 0.35 x 0.25 x 0.45 m box. -->
+      <inertial><origin xyz="0 ${reflect*0.1} 0.2"/><mass value="80"/><inertia ixx="${80*(0.25**2+0.45**2)/12}" ixy="0" ixz="0" iyy="${80*(0.35**2+0.45**2)/12}" iyz="0" izz="${80*(0.35**2+0.25**2)/12}"/></inertial>
       <visual><origin xyz="0 0 ${(ubj_z - lbj_z)/2}"/><geometry><box size="0.12 0.12 ${ubj_z - lbj_z}"/></geometry></visual>
     </link>
     <joint name="lower_ball_${side}" type="ball">
@@ -123,7 +126,7 @@
     </truckdyn:spring_damper>
   </xacro:macro>
 
-  <xacro:macro name="ifs_front_axle" params="parent">
+  <xacro:macro name="steering_rack" params="parent">
     <!-- Steering rack: slides along y at the height of the steering-arm joint. -->
     <link name="rack">
       <xacro:ifs_box_inertial m="10" x="0.05" y="${rack_length}" z="0.05"/>
@@ -135,14 +138,23 @@
       <origin xyz="${steering_arm_x} 0 ${steering_arm_joint_z}"/><axis xyz="0 1 0"/>
       <limit lower="-0.1" upper="0.1" effort="0" velocity="0"/>
     </joint>
-
-
     <xacro:if value="${rack_k > 0}">
       <truckdyn:spring_damper name="steering_gear" stiffness="${rack_k}" damping="${rack_c}">
         <truckdyn:body_a link="${parent}" xyz="${steering_arm_x} 0.5 ${steering_arm_joint_z}"/>
         <truckdyn:body_b link="rack" xyz="0 0 0"/>
       </truckdyn:spring_damper>
     </xacro:if>
+  </xacro:macro>
+  <!-- The order of the links and joints below is kinematically irrelevant but not numerically:
+       Rapier colours the joints greedily in the order they are written and solves them colour
+       by colour, once per sub-step. This order (both upper arms, the rack, then each corner)
+       puts each knuckle's closures after the joints of their bodies, with the tie-rod closure
+       last; the corner-by-corner order left one closure per knuckle 5e-5 m open under the
+       static wheel load (docs/vehicle.md). -->
+  <xacro:macro name="ifs_front_axle" params="parent">
+    <xacro:upper_arm side="left" reflect="1" parent="${parent}"/>
+    <xacro:upper_arm side="right" reflect="-1" parent="${parent}"/>
+    <xacro:steering_rack parent="${parent}"/>
     <xacro:corner side="left" reflect="1" parent="${parent}"/>
     <xacro:corner side="right" reflect="-1" parent="${parent}"/>
   </xacro:macro>

@@ -159,6 +159,44 @@
     <truckdyn:body_a link="frame" xyz="-1.3 -0.45 0.95"/>
     <truckdyn:body_b link="powertrain" xyz="-1.3 -0.45 0.95"/>
   </truckdyn:mount>
+  <link name="upper_arm_left">
+    <inertial>
+      <mass value="25"/>
+      <inertia ixx="0.2627083333333334" ixy="0" ixz="0" iyy="0.13770833333333335" iyz="0" izz="0.38541666666666674"/>
+    </inertial>
+    <visual>
+      <origin xyz="-0.015 0.17500000000000002 0"/>
+      <geometry>
+        <box size="0.25 0.35000000000000003 0.04"/>
+      </geometry>
+    </visual>
+  </link>
+  <joint name="upper_arm_left_pivot" type="revolute">
+    <parent link="frame"/>
+    <child link="upper_arm_left"/>
+    <origin xyz="0 0.45 0.75"/>
+    <axis xyz="1 0 0"/>
+    <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
+  </joint>
+  <link name="upper_arm_right">
+    <inertial>
+      <mass value="25"/>
+      <inertia ixx="0.2627083333333334" ixy="0" ixz="0" iyy="0.13770833333333335" iyz="0" izz="0.38541666666666674"/>
+    </inertial>
+    <visual>
+      <origin xyz="-0.015 -0.17500000000000002 0"/>
+      <geometry>
+        <box size="0.25 0.35000000000000003 0.04"/>
+      </geometry>
+    </visual>
+  </link>
+  <joint name="upper_arm_right_pivot" type="revolute">
+    <parent link="frame"/>
+    <child link="upper_arm_right"/>
+    <origin xyz="0 -0.45 0.75"/>
+    <axis xyz="1 0 0"/>
+    <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
+  </joint>
   <!-- Steering rack: slides along y at the height of the steering-arm joint. -->
   <link name="rack">
     <inertial>
@@ -203,30 +241,14 @@
     <axis xyz="1 0 0"/>
     <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
   </joint>
-  <link name="upper_arm_left">
-    <inertial>
-      <mass value="25"/>
-      <inertia ixx="0.2627083333333334" ixy="0" ixz="0" iyy="0.13770833333333335" iyz="0" izz="0.38541666666666674"/>
-    </inertial>
-    <visual>
-      <origin xyz="-0.015 0.17500000000000002 0"/>
-      <geometry>
-        <box size="0.25 0.35000000000000003 0.04"/>
-      </geometry>
-    </visual>
-  </link>
-  <joint name="upper_arm_left_pivot" type="revolute">
-    <parent link="frame"/>
-    <child link="upper_arm_left"/>
-    <origin xyz="0 0.45 0.75"/>
-    <axis xyz="1 0 0"/>
-    <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
-  </joint>
   <!-- Knuckle on the lower ball joint (a tree ball joint, `type="ball"` alias of Drake's). -->
   <link name="knuckle_left">
+    <!-- Knuckle with hub and brake: centre of mass out at the spindle (0.1 m outboard, 0.2 m
+           above the lower ball joint), the inertia of a 0.35 x 0.25 x 0.45 m box. -->
     <inertial>
+      <origin xyz="0 0.1 0.2"/>
       <mass value="80"/>
-      <inertia ixx="1.5" ixy="0" ixz="0" iyy="1.5" iyz="0" izz="0.3"/>
+      <inertia ixx="1.7666666666666668" ixy="0" ixz="0" iyy="2.1666666666666665" iyz="0" izz="1.2333333333333334"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.225"/>
@@ -320,30 +342,14 @@
     <axis xyz="1 0 0"/>
     <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
   </joint>
-  <link name="upper_arm_right">
-    <inertial>
-      <mass value="25"/>
-      <inertia ixx="0.2627083333333334" ixy="0" ixz="0" iyy="0.13770833333333335" iyz="0" izz="0.38541666666666674"/>
-    </inertial>
-    <visual>
-      <origin xyz="-0.015 -0.17500000000000002 0"/>
-      <geometry>
-        <box size="0.25 0.35000000000000003 0.04"/>
-      </geometry>
-    </visual>
-  </link>
-  <joint name="upper_arm_right_pivot" type="revolute">
-    <parent link="frame"/>
-    <child link="upper_arm_right"/>
-    <origin xyz="0 -0.45 0.75"/>
-    <axis xyz="1 0 0"/>
-    <limit effort="0" lower="-0.6" upper="0.6" velocity="0"/>
-  </joint>
   <!-- Knuckle on the lower ball joint (a tree ball joint, `type="ball"` alias of Drake's). -->
   <link name="knuckle_right">
+    <!-- Knuckle with hub and brake: centre of mass out at the spindle (0.1 m outboard, 0.2 m
+           above the lower ball joint), the inertia of a 0.35 x 0.25 x 0.45 m box. -->
     <inertial>
+      <origin xyz="0 -0.1 0.2"/>
       <mass value="80"/>
-      <inertia ixx="1.5" ixy="0" ixz="0" iyy="1.5" iyz="0" izz="0.3"/>
+      <inertia ixx="1.7666666666666668" ixy="0" ixz="0" iyy="2.1666666666666665" iyz="0" izz="1.2333333333333334"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0.225"/>
