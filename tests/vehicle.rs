@@ -23,13 +23,14 @@ fn truck_scene(dir: &Path, args: &str, body: &str) -> PathBuf {
     p
 }
 
-const SOLVER: &str = "[solver]\ndt_s = 0.001\njoints = \"impulse\"\niterations = 4\n";
+const SOLVER: &str =
+    "[solver]\ndt_s = 0.001\njoints = \"impulse\"\niterations = 4\npgs_iterations = 3\n";
 
 /// Standing on a flat road, the ten tyres carry the whole weight: the sum of their vertical
 /// forces, averaged over the last second of a 4 s settle, equals m g within 0.1 % (the weight
-/// itself is the model's total mass, 40.12 t IFS / 40.085 t rigid, times 9.81 m/s²). Loop
-/// closures stay closed meanwhile (the bound is what Rapier's impulse solver holds here at four
-/// iterations; see docs/vehicle.md).
+/// itself is the model's total mass, 40.01 t IFS / 39.975 t rigid, times 9.81 m/s²). Loop
+/// closures stay closed to 1e-5 m after the first 0.1 s (Rapier's impulse solver at the ride
+/// scenes' setting; docs/vehicle.md).
 #[test]
 fn the_tyres_carry_the_weight_at_rest() {
     for variant in ["ifs", "rigid"] {
@@ -66,7 +67,7 @@ fn the_tyres_carry_the_weight_at_rest() {
                     .sum::<f64>();
                 n += 1;
             }
-            if step >= 50 {
+            if step >= 100 {
                 for c in 0..sim.model.closures.len() {
                     max_gap = max_gap.max(sim.closure_error(c));
                 }
@@ -81,7 +82,7 @@ fn the_tyres_carry_the_weight_at_rest() {
             (mean / weight - 1.0).abs() < 1e-3,
             "{variant}: {mean} vs {weight}"
         );
-        assert!(max_gap < 2e-4, "{variant}: {max_gap}");
+        assert!(max_gap < 1e-5, "{variant}: {max_gap}");
     }
 }
 
@@ -133,7 +134,8 @@ fn axle_loads_match_the_statics() {
 }
 
 /// Halving the step changes the cab's ISO 2631-1 weighted r.m.s. (B-pillar vertical, 80 km/h,
-/// class-C road) by less than 1 %: the figure is converged in the step at the scenes' 1 ms.
+/// class-C road) by less than 1 %: the figure is converged in the step at the scenes' 1 ms. The
+/// scene's four closure-gap probes stay below 1e-5 m after the first 0.1 s at both steps.
 #[test]
 fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     let mut scene = Scene::load(&common::repo("scenes/ride_rough_ifs.toml")).unwrap();
@@ -143,6 +145,18 @@ fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     }
     let figure = |scene: &Scene| {
         let rec = scene.run(&mut |_| {}).unwrap();
+        // On the road too, every closure stays within 1e-5 m after the first 0.1 s.
+        let t = rec.column("t_s").unwrap();
+        for c in rec.columns.iter().filter(|c| c.ends_with("_gap_m")) {
+            let g = rec.column(c).unwrap();
+            let max = g
+                .iter()
+                .zip(&t)
+                .filter(|(_, &t)| t > 0.1)
+                .map(|(g, _)| *g)
+                .fold(0.0, f64::max);
+            assert!(max < 1e-5, "{c}: {max}");
+        }
         let f = scene.comfort(&rec).unwrap();
         f.iter()
             .find(|(c, _, _)| c == "b_pillar_z_m_s2")

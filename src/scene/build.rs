@@ -274,12 +274,12 @@ impl Scene {
                         _ => ProbeKind::Acceleration { link, point },
                     }
                 }
-                "joint" | "joint_reaction" => {
+                "joint" | "joint_reaction" | "joint_gap" => {
                     let joint = self.joint(&key, &need(&p.joint, "joint")?)?;
-                    if p.kind == "joint" {
-                        ProbeKind::Joint { joint }
-                    } else {
-                        ProbeKind::JointReaction { joint }
+                    match p.kind.as_str() {
+                        "joint" => ProbeKind::Joint { joint },
+                        "joint_gap" => ProbeKind::JointGap { joint },
+                        _ => ProbeKind::JointReaction { joint },
                     }
                 }
                 "element" => {
@@ -315,8 +315,8 @@ impl Scene {
                     return Err(self.err(
                         format!("{key}.type"),
                         format!(
-                        "unknown probe type \"{other}\" (position, velocity, acceleration, pose, \
-                             joint, element, closure_gap, closure_reaction, joint_reaction)"
+                        "unknown probe type \"{other}\" (position, velocity, acceleration, pose, attitude, \
+                             joint, element, closure_gap, closure_reaction, joint_reaction, joint_gap)"
                     ),
                     ))
                 }

@@ -159,6 +159,26 @@ impl Simulation {
         (pa - pb).norm()
     }
 
+    /// Translational error of tree joint `j`, m: how far the child's joint point has drifted
+    /// from the parent's (across the axis for a prismatic joint). Zero for fixed joints (one
+    /// Rapier body), `None` for floating joints. With multibody joints it is zero up to
+    /// round-off; with impulse joints it is the solver's residual, like a closure gap.
+    pub fn joint_gap(&self, j: usize) -> Option<f64> {
+        use crate::model::JointKind;
+        let jt = &self.model.joints[j];
+        let anchor = self.link_pose(jt.parent) * jt.origin;
+        let d = self.link_pose(jt.child).translation.vector - anchor.translation.vector;
+        match jt.kind {
+            JointKind::Floating => None,
+            JointKind::Fixed => Some(0.0),
+            JointKind::Prismatic => {
+                let a = anchor.rotation * jt.axis;
+                Some((d - a * d.dot(&a)).norm())
+            }
+            _ => Some(d.norm()),
+        }
+    }
+
     /// Elastic energy stored in the force elements at their latest evaluation, J.
     pub fn elastic_energy(&self) -> f64 {
         self.elements.iter().map(|e| e.potential_energy()).sum()

@@ -44,6 +44,11 @@ pub enum ProbeKind {
         /// Closure index.
         closure: usize,
     },
+    /// Translational error of a tree joint, m (see [`Simulation::joint_gap`]).
+    JointGap {
+        /// Joint index.
+        joint: usize,
+    },
     /// Force and torque a loop closure transmits to its body A (world axes), N and N m.
     ClosureReaction {
         /// Closure index.
@@ -154,7 +159,9 @@ impl Probe {
                 .iter()
                 .map(|c| format!("{}_{c}", self.name))
                 .collect(),
-            ProbeKind::ClosureGap { .. } => vec![format!("{}_gap_m", self.name)],
+            ProbeKind::ClosureGap { .. } | ProbeKind::JointGap { .. } => {
+                vec![format!("{}_gap_m", self.name)]
+            }
             ProbeKind::LineForce { .. } => vec![format!("{}_line_force_n", self.name)],
             ProbeKind::Pose { .. } => ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"]
                 .iter()
@@ -175,6 +182,14 @@ impl Probe {
 
     /// Checks that the probe can be measured in this simulation.
     pub fn check(&self, sim: &Simulation) -> Result<()> {
+        if let ProbeKind::JointGap { joint } = self.kind {
+            if sim.joint_gap(joint).is_none() {
+                return Err(Error::Input(format!(
+                    "probe \"{}\": joint \"{}\" is floating: it has no gap",
+                    self.name, sim.model.joints[joint].name
+                )));
+            }
+        }
         if let ProbeKind::JointReaction { joint } = self.kind {
             if sim.joint_reaction(joint).is_none() {
                 return Err(Error::Input(format!(
@@ -217,6 +232,7 @@ impl Probe {
             ProbeKind::Joint { joint } => out.extend(sim.joint_coordinates(*joint)),
             ProbeKind::Element { element } => out.extend(sim.element_outputs(*element)),
             ProbeKind::ClosureGap { closure } => out.push(sim.closure_error(*closure)),
+            ProbeKind::JointGap { joint } => out.push(sim.joint_gap(*joint).unwrap_or(0.0)),
             ProbeKind::ClosureReaction { closure } => {
                 let (f, m) = sim.closure_reaction(*closure);
                 out.extend(f.iter().chain(m.iter()));
