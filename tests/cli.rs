@@ -893,3 +893,51 @@ fn model_check_loads_a_ros_description_with_args_and_package_paths() {
     let o = truckdyn(&["model", "check", p, "--max-depth", "400"]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
 }
+
+/// `run --road-class/--road-seed/--speed-kmh/--duration/--set` change the scene for one run:
+/// the same seed's class-A road has a quarter of class C's amplitude (ISO 8608 Gd(n₀) 16e-6
+/// against 256e-6 m³), so the linear-range quarter truck's sprung acceleration r.m.s. is a
+/// quarter too; bad changes exit 2 naming the problem.
+#[test]
+fn run_flags_change_the_road_speed_and_duration() {
+    let sprung_rms = |class: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let o = truckdyn(&[
+            "run",
+            "scenes/quarter_truck_road_c.toml",
+            "--road-class",
+            class,
+            "--road-seed",
+            "2",
+            "--duration",
+            "3",
+            "--set",
+            "c_susp=20000",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 1 + 601); // 3 s at 5 ms, t = 0 included
+        let s: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(dir.path().join("summary.json")).unwrap(),
+        )
+        .unwrap();
+        s["columns"]["sprung_accel_z_m_s2"]["rms"].as_f64().unwrap()
+    };
+    let (a, c) = (sprung_rms("A"), sprung_rms("C"));
+    // amplitude ∝ √Gd: class A is a quarter of class C's road r.m.s. (Gd 16e-6 vs 256e-6 m³)
+    assert!((a / c - 0.25).abs() < 0.005, "A {a} / C {c} = {}", a / c); // 0.2502 measured
+    for (flags, what) in [
+        (vec!["--speed-kmh", "60"], "no [vehicle] section"),
+        (vec!["--road-seed", "3"], "needs a random road"),
+        (vec!["--road-class", "Q"], "A–H"),
+        (vec!["--duration=-1"], "must be positive"),
+    ] {
+        let mut args = vec!["run", "scenes/quarter_car_sine.toml"];
+        args.extend(flags);
+        let o = truckdyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(text(&o.stderr).contains(what), "{}", text(&o.stderr));
+    }
+}

@@ -29,7 +29,7 @@ impl std::str::FromStr for Window {
 }
 
 impl Window {
-    fn coefficients(self, n: usize) -> Vec<f64> {
+    pub(crate) fn coefficients(self, n: usize) -> Vec<f64> {
         let d = n as f64; // periodic window
         (0..n)
             .map(|i| {

@@ -43,13 +43,7 @@ pub enum Command {
     /// Run a scene file: writes the time series `timeseries.csv` (t_s first, unit-suffixed
     /// columns) and `summary.json` (rms/min/max/max_abs/mean of every column) into the output
     /// folder.
-    Run {
-        /// Scene file (TOML), see docs/scenes.md.
-        scene: PathBuf,
-        /// Output folder (default: the scene's `run.out`; without either, the CSV goes to stdout).
-        #[arg(long)]
-        out: Option<PathBuf>,
-    },
+    Run(run::RunArgs),
     /// Compare pairs of runs as the thesis's Table 2: Δ of Eq. (12), (A − B) / ½(A + B) × 100 %,
     /// of the ISO 2631-1 weighted r.m.s. (m/s²) and its part above 4 Hz at every `[comfort]`
     /// column, e.g. `compare ride_smooth_ifs.toml ride_smooth_rigid.toml ride_rough_ifs.toml
@@ -133,7 +127,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
                 model::expand(&file, &load.options(), out.as_deref())
             }
         },
-        Command::Run { scene, out } => run::run(&scene, out.as_deref()),
+        Command::Run(a) => run::run(&a),
         Command::Road(a) => road::run(&a),
         Command::Compare(a) => compare::run(&a),
         Command::Comfort(a) => comfort::comfort(&a),

@@ -1,13 +1,103 @@
 //! `truckdyn run SCENE.toml`.
 
 use crate::error::{Error, Result};
+use crate::model::Override;
 use crate::scene::Scene;
 use crate::sim::probes::Recorder;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
-    let scene = Scene::load(scene_path)?;
+/// `truckdyn run` flags: the scene, and changes to it for one run.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Scene file (TOML), see docs/scenes.md.
+    pub scene: PathBuf,
+    /// Output folder (default: the scene's `run.out`; without either, the CSV goes to stdout).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Override a xacro property of the scene's model after its [set]: --set name=value (SI
+    /// units; repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<Override>,
+    /// Vehicle speed, km/h: [vehicle] speed_m_s and the speed controller's target.
+    #[arg(long, value_name = "KM_H")]
+    pub speed_kmh: Option<f64>,
+    /// ISO 8608 road class A–H: the scene's [road] becomes a generated random road of that
+    /// class (its length, tracks and start kept; 2000 m if it had none).
+    #[arg(long, value_name = "CLASS")]
+    pub road_class: Option<String>,
+    /// Seed of the random road.
+    #[arg(long, value_name = "N")]
+    pub road_seed: Option<u64>,
+    /// A measured road profile, CSV with columns x_m,z_m or x_m,z_left_m,z_right_m (m): the
+    /// scene's [road] becomes that profile (relative to the working directory).
+    #[arg(long, value_name = "CSV", conflicts_with = "road_class")]
+    pub road_file: Option<PathBuf>,
+    /// Simulated time, s (instead of run.duration_s).
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
+}
+
+impl RunArgs {
+    /// The scene with this run's changes applied.
+    pub fn scene(&self) -> Result<Scene> {
+        let mut scene = Scene::load_with(&self.scene, &self.set)?;
+        let bad = |flag: &str, msg: String| Error::Input(format!("{flag}: {msg}"));
+        if let Some(v) = self.speed_kmh {
+            if !(v.is_finite() && (0.0..=250.0).contains(&v)) {
+                return Err(bad("--speed-kmh", format!("{v} must be in [0, 250] km/h")));
+            }
+            let veh = scene.spec.vehicle.as_mut().ok_or_else(|| {
+                bad(
+                    "--speed-kmh",
+                    format!("{} has no [vehicle] section", scene.file),
+                )
+            })?;
+            veh.speed_m_s = Some(v / 3.6);
+            if let Some(c) = veh.speed_control.as_mut() {
+                c.target_m_s = Some(v / 3.6);
+            }
+        }
+        if self.road_class.is_some() || self.road_seed.is_some() || self.road_file.is_some() {
+            let road = scene.spec.road.get_or_insert_with(|| {
+                toml::from_str("type = \"flat\"").expect("a flat road section parses")
+            });
+            if let Some(c) = &self.road_class {
+                road.kind = "iso8608".into();
+                road.class = Some(c.clone());
+                road.length_m = road.length_m.or(Some(2000.0));
+                road.file = None;
+            }
+            if let Some(f) = &self.road_file {
+                road.kind = "csv".into();
+                road.file = Some(std::env::current_dir().unwrap_or_default().join(f));
+                road.class = None;
+            }
+            if let Some(s) = self.road_seed {
+                if road.kind != "iso8608" {
+                    return Err(bad(
+                        "--road-seed",
+                        "needs a random road (--road-class or an iso8608 [road])".into(),
+                    ));
+                }
+                road.seed = s;
+            }
+            road.surface(&scene.dir)
+                .map_err(|e| Error::Input(format!("{}: {e}", scene.file)))?;
+        }
+        if let Some(d) = self.duration {
+            if !(d > 0.0 && d.is_finite()) {
+                return Err(bad("--duration", format!("{d} must be positive")));
+            }
+            scene.spec.run.duration_s = d;
+        }
+        Ok(scene)
+    }
+}
+
+pub(super) fn run(a: &RunArgs) -> Result<()> {
+    let out = a.out.as_deref();
+    let scene = a.scene()?;
     for n in &scene.model.notes {
         eprintln!("note: {n}");
     }
@@ -52,6 +142,7 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         .collect();
     let comfort = scene.comfort(&rec)?;
     let transient = scene.transient(&rec)?;
+    let frf = scene.frf(&rec)?;
     let summary = serde_json::json!({
         "scene": scene.file,
         "label": scene.spec.comfort.as_ref().and_then(|c| c.label.clone()),
@@ -70,6 +161,11 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
             .iter()
             .map(|(c, f)| serde_json::json!({"column": c, "figures": f}))
             .collect::<Vec<_>>(),
+        "frf": frf.as_ref().map(|t| t
+            .responses
+            .iter()
+            .map(|r| serde_json::json!({"column": r.column, "figures": r.figures}))
+            .collect::<Vec<_>>()),
     });
     let mut comfort_table =
         comfort_table(&comfort, scene.spec.comfort.as_ref().map(|c| c.settle_s));
@@ -77,9 +173,17 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         let t = transient_table(&transient, tr.from_s, tr.band);
         comfort_table = Some(comfort_table.unwrap_or_default() + &t);
     }
+    if let Some(t) = &frf {
+        comfort_table = Some(comfort_table.unwrap_or_default() + &frf_table(t));
+    }
     match scene.out_dir(out) {
         Some(dir) => {
             super::create_dir(&dir)?;
+            if let Some(t) = &frf {
+                super::emit(&t.to_csv(), Some(&dir.join("frf.csv")))?;
+                frf_plot(t, &dir.join("frf.png"))?;
+                eprintln!("wrote {} and frf.png", dir.join("frf.csv").display());
+            }
             let csv_path = dir.join("timeseries.csv");
             write_table(&rec, &csv_path)?;
             let pose_path = dir.join("poses.csv");
@@ -106,6 +210,91 @@ pub(super) fn run(scene_path: &Path, out: Option<&Path>) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The `[frf]` figures `truckdyn run` prints after the comfort table.
+fn frf_table(t: &crate::scene::frf::FrfTable) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let (lo, hi) = (
+        t.freq_hz.first().copied().unwrap_or(0.0),
+        t.freq_hz.last().copied().unwrap_or(0.0),
+    );
+    let _ = writeln!(
+        s,
+        "Frequency response {lo:.2} – {hi:.2} Hz (H1; gains per reference unit; weighted = ISO 2631-1 Wd/Wk)"
+    );
+    let w = t
+        .responses
+        .iter()
+        .map(|r| r.column.len())
+        .max()
+        .unwrap_or(6)
+        .max(6);
+    let _ = writeln!(
+        s,
+        "{:<w$}  peak_gain  peak_hz  weighted_peak  weighted_hz  weighted_spectrum_rms  coherence",
+        "column"
+    );
+    for r in &t.responses {
+        let f = &r.figures;
+        let _ = writeln!(
+            s,
+            "{:<w$}  {:>9.3e}  {:>7.2}  {:>13.3e}  {:>11.2}  {:>21.3e}  {:>9.3}",
+            r.column,
+            f.peak_gain,
+            f.peak_freq_hz,
+            f.weighted_peak_gain,
+            f.weighted_peak_freq_hz,
+            f.weighted_spectrum_rms,
+            f.mean_coherence
+        );
+    }
+    s
+}
+
+/// frf.png: the gains (top) and the weighted gains (bottom) against frequency.
+fn frf_plot(t: &crate::scene::frf::FrfTable, path: &Path) -> Result<()> {
+    use crate::plot::{Panel, Series};
+    let series = |weighted: bool| -> Vec<Series> {
+        t.responses
+            .iter()
+            .filter_map(|r| {
+                let y = if weighted {
+                    r.weighted_gain.clone()?
+                } else {
+                    r.gain.clone()
+                };
+                Some(Series {
+                    name: r.column.clone(),
+                    x: t.freq_hz.clone(),
+                    y,
+                    dashed: false,
+                })
+            })
+            .collect()
+    };
+    let mut panels = vec![Panel {
+        title: "Frequency response (H1)".into(),
+        x_label: "frequency (Hz)".into(),
+        y_label: "gain (column unit per reference unit)".into(),
+        log_x: true,
+        series: series(false),
+        ..Default::default()
+    }];
+    let weighted = series(true);
+    if !weighted.is_empty() {
+        panels.push(Panel {
+            title: "ISO 2631-1 weighted acceleration spectrum".into(),
+            x_label: "frequency (Hz)".into(),
+            y_label: "weighted gain (m/s² per reference unit)".into(),
+            log_x: true,
+            series: weighted,
+            ..Default::default()
+        });
+    }
+    let h = 520 * panels.len() as u32;
+    crate::plot::draw(path, &panels, 1000, h)
 }
 
 /// The transient table `truckdyn run` prints after the comfort table.

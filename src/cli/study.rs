@@ -1,4 +1,6 @@
-//! `truckdyn study`: design studies over xacro properties with a Pareto front; `study merge`.
+//! `truckdyn study`: design studies over xacro properties with a Pareto front, kinematic
+//! (`--urdf`: K&C objectives) or dynamic (`--scene`: comfort, frequency-response and transient
+//! objectives of scene runs); `study merge`.
 
 use crate::error::{Error, Result};
 use crate::kinematics::study::{self, Study, Variant, Vary};
@@ -14,19 +16,35 @@ pub struct StudyArgs {
     /// `merge` combines shard outputs.
     #[command(subcommand)]
     pub merge: Option<StudyTool>,
-    /// Model file (.urdf.xacro).
-    #[arg(long)]
+    /// Model file (.urdf.xacro): a kinematic study (K&C sweeps of every variant).
+    #[arg(long, conflicts_with = "scene")]
     pub urdf: Option<PathBuf>,
+    /// Scene file (repeatable): a dynamic study, every variant runs every scene (in parallel
+    /// over the variants) and the objectives come from the runs' [comfort], [frf] and
+    /// [transient] figures.
+    #[arg(long)]
+    pub scene: Vec<PathBuf>,
     /// A varied property NAME=FROM:TO:COUNT (SI; endpoints included; repeatable).
     #[arg(long)]
     pub vary: Vec<Vary>,
     /// A fixed override for every variant: --set name=value (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<Override>,
-    /// Objective to minimise (repeatable): roll_steer (deg/deg), toe_variation (deg), bump_steer
-    /// (deg/m), camber_variation (deg), track_variation (m), ackermann_error (deg).
-    #[arg(long, default_values_t = ["roll_steer".to_string(), "toe_variation".to_string()])]
+    /// Objective to minimise (repeatable). With --urdf: roll_steer (deg/deg), toe_variation
+    /// (deg), bump_steer (deg/m), camber_variation (deg), track_variation (m), ackermann_error
+    /// (deg); default roll_steer and toe_variation. With --scene: [SCENE/]COLUMN[:FIGURE], terms
+    /// joined by + are summed; SCENE is a scene file's stem (needed with several scenes);
+    /// FIGURE: weighted_rms (default, m/s²), above_4hz (m/s²), vdv (m/s^1.75), mtvv (m/s²), rms
+    /// (m/s²) from [comfort]; frf_weighted_rms, frf_peak, frf_weighted_peak (column unit per
+    /// reference unit) from [frf]; peak_dev (column unit), settling_s (s) from [transient].
+    #[arg(long)]
     pub objective: Vec<String>,
+    /// With --scene: run every scene for this long instead of its run.duration_s, s.
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
+    /// With --scene: threads for the runs (default: the machine's cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
     /// Wheel links LEFT,RIGHT.
     #[arg(long, default_value = "wheel_left,wheel_right")]
     pub wheels: String,
@@ -112,35 +130,29 @@ pub(super) fn run(a: &StudyArgs) -> Result<()> {
         eprintln!("merged {} variants from {} shard(s)", vs.len(), texts.len());
         return write(out, &params, &objectives, &vs);
     }
+    let (shard, count) = shard_of(a.shard.as_deref())?;
+    if !a.scene.is_empty() {
+        return run_scenes(a, shard, count);
+    }
     let urdf = a
         .urdf
         .as_ref()
-        .ok_or_else(|| Error::Input("study: --urdf FILE is required".into()))?;
+        .ok_or_else(|| Error::Input("study: --urdf FILE or --scene FILE is required".into()))?;
     let (l, r) = a
         .wheels
         .split_once(',')
         .ok_or_else(|| Error::Input(format!("--wheels {}: expected LEFT,RIGHT", a.wheels)))?;
-    let (shard, count) = match &a.shard {
-        None => (0, 1),
-        Some(s) => {
-            let bad = || Error::Input(format!("--shard {s}: expected I/N with 0 ≤ I < N"));
-            let (i, n) = s.split_once('/').ok_or_else(bad)?;
-            let (i, n): (usize, usize) = (
-                i.trim().parse().map_err(|_| bad())?,
-                n.trim().parse().map_err(|_| bad())?,
-            );
-            if n == 0 || i >= n {
-                return Err(bad());
-            }
-            (i, n)
-        }
+    let objectives = if a.objective.is_empty() {
+        vec!["roll_steer".to_string(), "toe_variation".to_string()]
+    } else {
+        a.objective.clone()
     };
     let st = Study {
         text: crate::error::read_file(urdf)?,
         file: urdf.display().to_string(),
         fixed: a.set.clone(),
         vary: a.vary.clone(),
-        objectives: a.objective.clone(),
+        objectives,
         wheels: (l.trim().into(), r.trim().into(), a.rack.clone()),
     };
     st.check()?;
@@ -167,5 +179,68 @@ pub(super) fn run(a: &StudyArgs) -> Result<()> {
     match &a.out {
         Some(dir) => write(dir, &names, &st.objectives, &vs),
         None => super::emit(&study::to_csv(&names, &st.objectives, &vs), None),
+    }
+}
+
+/// `--shard I/N` → (I, N); (0, 1) without it.
+fn shard_of(s: Option<&str>) -> Result<(usize, usize)> {
+    let Some(s) = s else {
+        return Ok((0, 1));
+    };
+    let bad = || Error::Input(format!("--shard {s}: expected I/N with 0 ≤ I < N"));
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// The dynamic study of `--scene`.
+fn run_scenes(a: &StudyArgs, shard: usize, count: usize) -> Result<()> {
+    use crate::scene::study::{Objective, SceneStudy};
+    let stems = SceneStudy::stems(&a.scene);
+    if a.objective.is_empty() {
+        return Err(Error::Input(
+            "study --scene: name at least one --objective [SCENE/]COLUMN[:FIGURE]".into(),
+        ));
+    }
+    let objectives = a
+        .objective
+        .iter()
+        .map(|o| Objective::parse(o, &stems))
+        .collect::<Result<Vec<_>>>()?;
+    let st = SceneStudy {
+        scenes: a.scene.clone(),
+        fixed: a.set.clone(),
+        vary: a.vary.clone(),
+        objectives,
+        duration_s: a.duration,
+    };
+    st.check()?;
+    let total = (0..st.size()).filter(|i| i % count == shard).count();
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(total as u64),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
+    let start = std::time::Instant::now();
+    let vs = st.run(shard, count, a.jobs, &|d| bar.set_position(d as u64))?;
+    bar.finish_and_clear();
+    let failed = vs.iter().filter(|v| v.status != "ok").count();
+    eprintln!(
+        "{} variants x {} scene(s) in {:.1} s ({failed} failed), {} on the Pareto front",
+        vs.len(),
+        st.scenes.len(),
+        start.elapsed().as_secs_f64(),
+        vs.iter().filter(|v| v.pareto).count()
+    );
+    let names: Vec<String> = st.vary.iter().map(|v| v.name.clone()).collect();
+    let objectives: Vec<String> = st.objectives.iter().map(|o| o.name.clone()).collect();
+    match &a.out {
+        Some(dir) => write(dir, &names, &objectives, &vs),
+        None => super::emit(&study::to_csv(&names, &objectives, &vs), None),
     }
 }

@@ -45,6 +45,8 @@ pub struct SceneFile {
     pub comfort: Option<ComfortSection>,
     /// Transient figures (peak, settling time) of columns after an event.
     pub transient: Option<TransientSection>,
+    /// Frequency responses of recorded columns to one of the inputs.
+    pub frf: Option<FrfSection>,
 }
 
 /// `[transient]`: the response of columns to an event (a bump): peak deviation from the final
@@ -63,6 +65,50 @@ pub struct TransientSection {
     /// Window at the end of the run whose mean is the final value, s (default 1).
     #[serde(default = "default_final_window")]
     pub final_window_s: f64,
+}
+
+/// `[frf]`: frequency responses (H1, Welch-averaged) of recorded columns to the signal of one
+/// of the scene's `[[inputs]]` (a sine sweep: `{ type = "chirp", ... }`), e.g. the cab-point
+/// acceleration spectra of the thesis's bounce and roll load cases (Table 1).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrfSection {
+    /// Index of the `[[inputs]]` entry whose signal is the reference (default 0, the first).
+    #[serde(default)]
+    pub input: usize,
+    /// The reference is that signal divided by `per` (default 1). With `per` = the sweep's
+    /// amplitude, a gain is the response amplitude to the whole load case.
+    #[serde(default = "default_per")]
+    pub per: f64,
+    /// Recorded columns (acceleration columns `NAME_{x,y,z}_m_s2` also get their ISO 2631-1
+    /// weighted gain, Wd or Wk by the axis).
+    pub columns: Vec<String>,
+    /// Reported band, Hz.
+    pub from_hz: f64,
+    /// Reported band, Hz.
+    pub to_hz: f64,
+    /// Welch segment length, s (default 10; the frequency resolution is its inverse); 0 takes
+    /// the whole record after `from_s` as one segment.
+    #[serde(default = "default_segment")]
+    pub segment_s: f64,
+    /// Segment window: `hann` (default, for random or long inputs) or `rect` (for a sweep that
+    /// starts and ends inside the record, with `segment_s = 0`: the ratio of the record's
+    /// transforms, free of the bias a sweep's short windowed segments carry).
+    #[serde(default = "default_window")]
+    pub window: String,
+    /// Samples before this time are left out (the vehicle settling), s.
+    #[serde(default)]
+    pub from_s: f64,
+}
+
+fn default_per() -> f64 {
+    1.0
+}
+fn default_window() -> String {
+    "hann".into()
+}
+fn default_segment() -> f64 {
+    10.0
 }
 
 fn default_band() -> f64 {

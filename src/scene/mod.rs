@@ -11,8 +11,10 @@ mod build;
 mod compare;
 pub mod control;
 pub mod file;
+pub mod frf;
 mod linearize;
 pub mod road;
+pub mod study;
 
 pub use file::{InitialSection, InputSection, ProbeSection, RunSection, SceneFile, SolverSection};
 
@@ -38,6 +40,12 @@ pub struct Scene {
 impl Scene {
     /// Reads and checks a scene file and loads its model.
     pub fn load(path: &Path) -> Result<Scene> {
+        Self::load_with(path, &[])
+    }
+
+    /// [`Scene::load`] with more xacro property overrides, applied after the scene's `[set]`
+    /// (a design study's variant).
+    pub fn load_with(path: &Path, extra: &[Override]) -> Result<Scene> {
         let file = path.display().to_string();
         let text = read_file(path)?;
         let spec: SceneFile = toml::from_str(&text).map_err(|e| Error::Scene {
@@ -59,6 +67,7 @@ impl Scene {
                     other => other.to_string(),
                 },
             })
+            .chain(extra.iter().cloned())
             .collect();
         let args = spec
             .args

@@ -202,14 +202,6 @@ impl Probe {
         Ok(())
     }
 
-    /// Follows the state over a step without sampling (what an acceleration probe
-    /// differentiates); call after every step that is not sampled.
-    pub fn advance(&mut self, sim: &Simulation) {
-        if let ProbeKind::Acceleration { link, point } = &self.kind {
-            self.prev_vel = Some(sim.point_state(*link, point).1);
-        }
-    }
-
     /// Samples the probe (call once per step, after the step), appending to `out`.
     pub fn sample(&mut self, sim: &Simulation, out: &mut Vec<f64>) {
         let pick = |v: Vector3<f64>, out: &mut Vec<f64>| {

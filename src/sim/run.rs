@@ -5,16 +5,26 @@ use super::probes::{Probe, ProbeKind, Recorder};
 use super::Simulation;
 use crate::error::{Error, Result};
 
+/// Samples every probe but the acceleration probes into `row` (after `t_s`); acceleration
+/// columns get `accel` (their values in column order).
 fn sample_row(
     sim: &Simulation,
     probes: &mut [Probe],
     row: &mut Vec<f64>,
+    accel: &[f64],
     columns: &[String],
 ) -> Result<()> {
     row.clear();
     row.push(sim.time());
+    let mut a = accel.iter();
     for p in probes.iter_mut() {
-        p.sample(sim, row);
+        if matches!(p.kind, ProbeKind::Acceleration { .. }) {
+            for _ in 0..p.axes.len() {
+                row.push(*a.next().unwrap_or(&0.0));
+            }
+        } else {
+            p.sample(sim, row);
+        }
     }
     if let Some(i) = row.iter().position(|v| !v.is_finite()) {
         return Err(Error::Diverged {
@@ -25,8 +35,25 @@ fn sample_row(
     Ok(())
 }
 
+/// Samples the acceleration probes into `out` (column order): the velocity change over the
+/// step just taken divided by the step.
+fn sample_accelerations(sim: &Simulation, probes: &mut [Probe], out: &mut Vec<f64>) {
+    out.clear();
+    for p in probes.iter_mut() {
+        if matches!(p.kind, ProbeKind::Acceleration { .. }) {
+            p.sample(sim, out);
+        }
+    }
+}
+
 /// Steps `sim` for `duration` seconds, sampling `probes` and recording them every `output_dt`
-/// seconds (every step when `None`; acceleration probes follow every step). Fails on divergence or a non-finite probe.
+/// seconds (every step when `None`). Fails on divergence or a non-finite probe.
+///
+/// Acceleration columns hold the acceleration *at* the row's time: the forward difference
+/// (v(t + dt) − v(t))/dt over the step that follows the row, which for Rapier's symplectic
+/// Euler step is exactly the acceleration the forces at the row's state give (a backward
+/// difference would lag one step: 7.2° of phase at 20 Hz with a 1 ms step). The last row, with
+/// no step after it, holds the backward difference.
 pub fn run_simulation(
     sim: &mut Simulation,
     probes: &mut [Probe],
@@ -45,7 +72,6 @@ pub fn run_simulation(
             .collect(),
         rows: Vec::with_capacity(((n_steps / every + 1) as usize).min(1 << 20)),
     };
-    // Acceleration columns have no value before the first step: row 0 gets the first step's.
     let mut accel_cols = Vec::new();
     let mut col = 1;
     for p in probes.iter() {
@@ -56,26 +82,37 @@ pub fn run_simulation(
         col += n;
     }
     let mut row = Vec::with_capacity(rec.columns.len());
-    sample_row(sim, probes, &mut row, &rec.columns)?;
+    let mut accel = Vec::with_capacity(accel_cols.len());
+    // the first call only stores each acceleration probe's velocity at t = 0
+    sample_accelerations(sim, probes, &mut accel);
+    accel.iter_mut().for_each(|a| *a = 0.0);
+    sample_row(sim, probes, &mut row, &accel, &rec.columns)?;
     rec.rows.push(row.clone());
+    let mut pending = Some(0usize);
     for k in 1..=n_steps {
         sim.step()?;
         let t0 = sim.profiling().then(std::time::Instant::now);
-        if k == 1 || k % every == 0 {
-            sample_row(sim, probes, &mut row, &rec.columns)?;
-            if k == 1 {
-                for &c in &accel_cols {
-                    rec.rows[0][c] = row[c];
+        if !accel_cols.is_empty() {
+            sample_accelerations(sim, probes, &mut accel);
+            if let Some(r) = pending.take() {
+                for (&c, &a) in accel_cols.iter().zip(&accel) {
+                    rec.rows[r][c] = a;
+                }
+                if let Some(i) = accel.iter().position(|v| !v.is_finite()) {
+                    return Err(Error::Diverged {
+                        t: sim.time(),
+                        what: format!(
+                            "probe column `{}` is not finite",
+                            rec.columns[accel_cols[i]]
+                        ),
+                    });
                 }
             }
-            if k % every == 0 {
-                rec.rows.push(row.clone());
-            }
-        } else {
-            // Between output rows only what differentiates over a step needs the state.
-            for p in probes.iter_mut() {
-                p.advance(sim);
-            }
+        }
+        if k % every == 0 {
+            sample_row(sim, probes, &mut row, &accel, &rec.columns)?;
+            rec.rows.push(row.clone());
+            pending = Some(rec.rows.len() - 1);
         }
         if let Some(t0) = t0 {
             sim.add_probe_time(t0.elapsed().as_secs_f64());

@@ -46,6 +46,31 @@ pub enum Signal {
         #[serde(default)]
         start_s: f64,
     },
+    /// A sine sweep `amplitude · w(τ) · sin φ(τ)`, τ = t − `start_s`, over 0 ≤ τ ≤ `duration_s`
+    /// (0 outside), whose instantaneous frequency φ'/2π runs from `from_hz` to `to_hz`:
+    /// linearly, f = f₀ + (f₁ − f₀) τ/T, φ = 2π (f₀ τ + (f₁ − f₀) τ²/2T), or logarithmically
+    /// (`sweep = "log"`, the default: equal time per octave), f = f₀ (f₁/f₀)^(τ/T),
+    /// φ = 2π f₀ (e^{kτ} − 1)/k with k = ln(f₁/f₀)/T. w is a half-cosine fade over `fade_s` at
+    /// both ends (1 in between). The excitation of frequency-response runs (`[frf]`).
+    Chirp {
+        /// Amplitude (unit of the driven quantity).
+        amplitude: f64,
+        /// Start frequency, Hz (> 0).
+        from_hz: f64,
+        /// End frequency, Hz (> 0).
+        to_hz: f64,
+        /// Sweep start, s.
+        #[serde(default)]
+        start_s: f64,
+        /// Sweep duration T, s (> 0).
+        duration_s: f64,
+        /// `log` (default) or `linear`.
+        #[serde(default)]
+        sweep: Sweep,
+        /// Fade-in and fade-out duration, s (≥ 0, at most T/2).
+        #[serde(default)]
+        fade_s: f64,
+    },
     /// Linear interpolation in a table of (time s, value) points, held at the ends.
     Table {
         /// Points `[[t, v], ...]` with increasing t.
@@ -84,6 +109,36 @@ pub enum Signal {
         #[serde(skip)]
         points: std::sync::Arc<Vec<[f64; 2]>>,
     },
+}
+
+/// How a [`Signal::Chirp`] runs through its band.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Sweep {
+    /// Equal time per octave: f = f₀ (f₁/f₀)^(τ/T).
+    #[default]
+    Log,
+    /// Equal time per hertz: f = f₀ + (f₁ − f₀) τ/T.
+    Linear,
+}
+
+/// The phase φ(τ) of a chirp, rad.
+fn chirp_phase(f0: f64, f1: f64, t_total: f64, sweep: Sweep, tau: f64) -> f64 {
+    use std::f64::consts::TAU;
+    match sweep {
+        Sweep::Linear => {
+            let rate = (f1 - f0) / t_total;
+            TAU * (f0 * tau + 0.5 * rate * tau * tau)
+        }
+        Sweep::Log => {
+            let k = (f1 / f0).ln() / t_total;
+            if k.abs() < 1e-12 {
+                TAU * f0 * tau
+            } else {
+                TAU * f0 * (k * tau).exp_m1() / k
+            }
+        }
+    }
 }
 
 /// The scene's road surface as a signal holds it (compares equal always; not serialised).
@@ -157,6 +212,28 @@ impl Signal {
                 } else {
                     0.0
                 }
+            }
+            Signal::Chirp {
+                amplitude,
+                from_hz,
+                to_hz,
+                start_s,
+                duration_s,
+                sweep,
+                fade_s,
+            } => {
+                let tau = t - start_s;
+                if !(0.0..=*duration_s).contains(&tau) {
+                    return 0.0;
+                }
+                let phase = chirp_phase(*from_hz, *to_hz, *duration_s, *sweep, tau);
+                let edge = tau.min(duration_s - tau);
+                let w = if *fade_s > 0.0 && edge < *fade_s {
+                    0.5 * (1.0 - (std::f64::consts::PI * edge / fade_s).cos())
+                } else {
+                    1.0
+                };
+                amplitude * w * phase.sin()
             }
             Signal::Table { points } => interpolate(points, t),
             Signal::Csv { points, .. } => interpolate(points, t),
@@ -265,6 +342,34 @@ impl Signal {
                 finite("rate", *rate)?;
                 finite("start_s", *start_s)
             }
+            Signal::Chirp {
+                amplitude,
+                from_hz,
+                to_hz,
+                start_s,
+                duration_s,
+                fade_s,
+                ..
+            } => {
+                finite("amplitude", *amplitude)?;
+                finite("start_s", *start_s)?;
+                for (n, v) in [
+                    ("from_hz", from_hz),
+                    ("to_hz", to_hz),
+                    ("duration_s", duration_s),
+                ] {
+                    if !(*v > 0.0 && v.is_finite()) {
+                        return Err(Error::Input(format!("{n} = {v} must be positive")));
+                    }
+                }
+                if !(*fade_s >= 0.0 && *fade_s <= 0.5 * duration_s) {
+                    return Err(Error::Input(format!(
+                        "fade_s = {fade_s} must lie in [0, duration_s/2 = {}]",
+                        0.5 * duration_s
+                    )));
+                }
+                Ok(())
+            }
             Signal::Csv { points, file, .. } if points.is_empty() => Err(Error::Input(format!(
                 "{}: the CSV signal holds no rows (or was not read)",
                 file.display()
@@ -325,6 +430,69 @@ fn check_points(points: &[[f64; 2]]) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A chirp's zero crossings over its sweep count 2 ∫ f dτ: (f₀ + f₁) T for the linear
+    /// sweep, 2 (f₁ − f₀)/k for the logarithmic one (closed forms of the phase).
+    #[test]
+    fn chirp_crosses_zero_as_its_frequency_integral() {
+        for (sweep, expected) in [
+            (Sweep::Linear, (1.0 + 9.0) * 10.0),
+            (Sweep::Log, 2.0 * (9.0 - 1.0) / (9.0f64.ln() / 10.0)),
+        ] {
+            let s = Signal::Chirp {
+                amplitude: 1.0,
+                from_hz: 1.0,
+                to_hz: 9.0,
+                start_s: 2.0,
+                duration_s: 10.0,
+                sweep,
+                fade_s: 0.0,
+            };
+            s.check().unwrap();
+            let dt = 1e-5;
+            let mut crossings = 0;
+            let mut prev = s.value(2.0 + 0.5 * dt);
+            let mut t = 2.0 + 1.5 * dt;
+            while t < 12.0 {
+                let v = s.value(t);
+                if (v > 0.0) != (prev > 0.0) {
+                    crossings += 1;
+                }
+                prev = v;
+                t += dt;
+            }
+            assert!(
+                (crossings as f64 - expected).abs() <= 1.0,
+                "{sweep:?}: {crossings} crossings, expected {expected:.2}"
+            );
+            assert_eq!(s.value(1.9), 0.0);
+            assert_eq!(s.value(12.1), 0.0);
+        }
+        let faded = Signal::Chirp {
+            amplitude: 2.0,
+            from_hz: 1.0,
+            to_hz: 1.0,
+            start_s: 0.0,
+            duration_s: 4.0,
+            sweep: Sweep::Log,
+            fade_s: 1.0,
+        };
+        // f₀ = f₁ = 1 Hz: at τ = 0.25 s sin φ = 1 and the fade is w = ½ (1 − cos(π · 0.25 / 1)).
+        let w = 0.5 * (1.0 - (std::f64::consts::PI * 0.25).cos());
+        assert!((faded.value(0.25) - 2.0 * w).abs() < 1e-12);
+        assert!((faded.value(2.25) - 2.0).abs() < 1e-12);
+        assert!(Signal::Chirp {
+            amplitude: 1.0,
+            from_hz: 0.0,
+            to_hz: 1.0,
+            start_s: 0.0,
+            duration_s: 1.0,
+            sweep: Sweep::Linear,
+            fade_s: 0.0
+        }
+        .check()
+        .is_err());
+    }
 
     #[test]
     fn values() {
