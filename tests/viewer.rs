@@ -267,3 +267,39 @@ fn bad_viewer_input_exits_with_code_2_before_a_window_opens() {
         );
     }
 }
+
+/// The scene's road is drawn: the tractor-semitrailer paused at its start on its ISO 8608
+/// road differs from the same scene without a [road] section (nothing but the ground grid)
+/// in a large part of the picture, the road surface under and around the vehicle.
+#[test]
+fn the_road_surface_is_drawn_under_the_truck() {
+    need_display();
+    let dir = tempfile::tempdir().unwrap();
+    let text_of = std::fs::read_to_string("scenes/ride_smooth_ifs.toml").unwrap();
+    let model = std::fs::canonicalize("urdf/tractor_semitrailer.urdf.xacro").unwrap();
+    let with_model = text_of.replace(
+        "model = \"../urdf/tractor_semitrailer.urdf.xacro\"",
+        &format!("model = \"{}\"", model.display()),
+    );
+    let start = with_model.find("[road]").unwrap();
+    let end = start + with_model[start..].find("\n\n").unwrap();
+    let flat = format!("{}{}", &with_model[..start], &with_model[end + 2..]);
+    let (road_scene, flat_scene) = (dir.path().join("road.toml"), dir.path().join("flat.toml"));
+    std::fs::write(&road_scene, &with_model).unwrap();
+    std::fs::write(&flat_scene, flat).unwrap();
+    let (a, b) = (dir.path().join("road.png"), dir.path().join("flat.png"));
+    for (scene, file) in [(&road_scene, &a), (&flat_scene, &b)] {
+        shot(
+            &["view", scene.to_str().unwrap(), "--paused", "--hide-panel"],
+            file,
+            dir.path(),
+        );
+        assert_not_blank(file);
+    }
+    let differ = differing(&a, &b);
+    assert!(
+        differ > 0.05,
+        "road vs no road: only {:.2} % of the pixels differ",
+        differ * 100.0
+    );
+}

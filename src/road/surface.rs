@@ -10,6 +10,22 @@ pub trait Surface: Send + Sync + std::fmt::Debug {
     fn height(&self, x: f64, y: f64) -> f64;
     /// Height and slopes (z, ∂z/∂x, ∂z/∂y) at (x, y).
     fn height_slope(&self, x: f64, y: f64) -> (f64, f64, f64);
+    /// Heights along a line: `out[k]` = the height at (px + s hx, py + s hy) with
+    /// s = (k − `centre`) · `step` (what the tandem cams sample every step). The default calls
+    /// [`Surface::height`] at each point; surfaces may walk the line faster, with the same values.
+    fn heights_along(
+        &self,
+        (px, py): (f64, f64),
+        (hx, hy): (f64, f64),
+        centre: usize,
+        step: f64,
+        out: &mut [f64],
+    ) {
+        for (k, z) in out.iter_mut().enumerate() {
+            let s = (k as f64 - centre as f64) * step;
+            *z = self.height(px + s * hx, py + s * hy);
+        }
+    }
 }
 
 /// A flat road at height `z`.
@@ -107,15 +123,11 @@ impl ProfileSurface {
     }
 }
 
-impl Surface for ProfileSurface {
-    fn height(&self, x: f64, y: f64) -> f64 {
-        // height_slope without the slopes: the tandem cams sample heights only, tens of
-        // times per tyre and step.
+impl ProfileSurface {
+    /// The height in segment `i` at fraction `f` and lateral position `y`.
+    #[inline]
+    fn height_at(&self, i: usize, f: f64, y: f64) -> f64 {
         let tracks = &self.profile.tracks;
-        if tracks.is_empty() || self.profile.x.is_empty() {
-            return 0.0;
-        }
-        let (i, f, _) = self.locate(x - self.x0);
         let at = |z: &[f64]| match z.len() {
             0 => 0.0,
             1 => z[0],
@@ -133,6 +145,58 @@ impl Surface for ProfileSurface {
             zl
         } else {
             zr + u * (zl - zr)
+        }
+    }
+}
+
+impl Surface for ProfileSurface {
+    fn height(&self, x: f64, y: f64) -> f64 {
+        // height_slope without the slopes: the tandem cams sample heights only, tens of
+        // times per tyre and step.
+        if self.profile.tracks.is_empty() || self.profile.x.is_empty() {
+            return 0.0;
+        }
+        let (i, f, _) = self.locate(x - self.x0);
+        self.height_at(i, f, y)
+    }
+
+    fn heights_along(
+        &self,
+        (px, py): (f64, f64),
+        (hx, hy): (f64, f64),
+        centre: usize,
+        step: f64,
+        out: &mut [f64],
+    ) {
+        let x = &self.profile.x;
+        let n = x.len();
+        if self.profile.tracks.is_empty() || n < 3 {
+            for (k, z) in out.iter_mut().enumerate() {
+                let s = (k as f64 - centre as f64) * step;
+                *z = self.height(px + s * hx, py + s * hy);
+            }
+            return;
+        }
+        // The samples move monotonically along the profile: walk the segment index from the
+        // last one instead of locating every sample (the same segment, hence the same value).
+        let mut i = 0usize;
+        for (k, z) in out.iter_mut().enumerate() {
+            let s = (k as f64 - centre as f64) * step;
+            let (xw, yw) = (px + s * hx, py + s * hy);
+            let d = xw - self.x0;
+            if !(d > x[0]) || d >= x[n - 1] {
+                let (j, f, _) = self.locate(d);
+                *z = self.height_at(j, f, yw);
+                i = j;
+                continue;
+            }
+            while i + 1 < n - 1 && d >= x[i + 1] {
+                i += 1;
+            }
+            while i > 0 && d < x[i] {
+                i -= 1;
+            }
+            *z = self.height_at(i, (d - x[i]) / (x[i + 1] - x[i]), yw);
         }
     }
 
@@ -205,6 +269,46 @@ mod tests {
                 let px = -4.0 + k as f64 * 0.00291;
                 let py = -1.5 + (k % 31) as f64 * 0.1;
                 assert_eq!(s.height(px, py), s.height_slope(px, py).0, "{px} {py}");
+            }
+        }
+    }
+
+    #[test]
+    fn heights_along_a_line_are_the_heights_at_its_points() {
+        // The walked segment index gives bit for bit `height` at every sample: forwards,
+        // backwards, across the tracks, over the ends, on a uniform and a non-uniform profile.
+        let uniform: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
+        let ragged: Vec<f64> = (0..200)
+            .map(|i| i as f64 * 0.05 + 0.01 * (i % 3) as f64)
+            .collect();
+        for x in [uniform, ragged] {
+            let zl: Vec<f64> = x.iter().map(|v| (3.0 * v).sin() * 0.01).collect();
+            let zr: Vec<f64> = x.iter().map(|v| (2.0 * v).cos() * 0.01).collect();
+            let s = ProfileSurface::new(
+                Profile {
+                    x,
+                    tracks: vec![zl, zr],
+                },
+                -3.0,
+                1.0,
+                -1.0,
+            );
+            let mut out = vec![0.0; 131];
+            for (p, h) in [
+                ((-3.2, 0.2), (1.0, 0.0)),
+                ((1.0, -0.5), (-0.6, 0.8)),
+                ((6.9, 1.2), (0.995, 0.0998)),
+                ((2.0, 0.0), (0.0, 1.0)),
+            ] {
+                s.heights_along(p, h, 65, 0.0123, &mut out);
+                for (k, z) in out.iter().enumerate() {
+                    let d = (k as f64 - 65.0) * 0.0123;
+                    assert_eq!(
+                        *z,
+                        s.height(p.0 + d * h.0, p.1 + d * h.1),
+                        "{p:?} {h:?} {k}"
+                    );
+                }
             }
         }
     }

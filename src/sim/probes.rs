@@ -266,15 +266,20 @@ impl Recorder {
     pub fn write_csv<W: std::io::Write>(&self, w: W) -> std::result::Result<(), csv::Error> {
         let mut wr = csv::Writer::from_writer(w);
         wr.write_record(&self.columns)?;
+        let mut buf = String::with_capacity(32);
         for r in &self.rows {
             // Time at full (round-trip) precision, values at 10 significant digits.
-            wr.write_record(r.iter().enumerate().map(|(i, v)| {
-                if i == 0 {
-                    format!("{v}")
+            for (i, v) in r.iter().enumerate() {
+                use std::fmt::Write;
+                buf.clear();
+                let _ = if i == 0 {
+                    write!(buf, "{v}")
                 } else {
-                    format!("{v:.9e}")
-                }
-            }))?;
+                    write!(buf, "{v:.9e}")
+                };
+                wr.write_field(&buf)?;
+            }
+            wr.write_record(None::<&[u8]>)?;
         }
         wr.flush()?;
         Ok(())

@@ -1,5 +1,5 @@
 //! Orbit camera: left-drag orbits, right- or middle-drag pans, the wheel zooms, `F` frames the
-//! model again. Angles are about the model's z axis (up), so the horizon stays level.
+//! model again, `C` toggles following the vehicle along the road. Angles are about the model's z axis (up), so the horizon stays level.
 
 use super::draw::to_bevy;
 use super::panel::UiState;
@@ -20,6 +20,8 @@ pub struct Orbit {
     pub distance: f64,
     /// The framing `F` returns to.
     pub home: (nalgebra::Vector3<f64>, f64),
+    /// Following: the followed link's last position (x, y move the focus and the home).
+    pub follow: Option<nalgebra::Vector3<f64>>,
 }
 
 impl Orbit {
@@ -78,6 +80,7 @@ pub fn spawn(mut commands: Commands, view: Res<View>) {
         pitch: 0.3,
         distance,
         home: (centre, distance),
+        follow: view.follow.map(|l| view.poses[l].translation.vector),
     };
     commands.spawn((Camera3d::default(), Msaa::Off, orbit.transform(), orbit));
 }
@@ -89,11 +92,25 @@ pub fn control(
     keys: Res<ButtonInput<KeyCode>>,
     motion: Res<AccumulatedMouseMotion>,
     scroll: Res<AccumulatedMouseScroll>,
+    view: Res<View>,
     mut q: Query<(&mut Orbit, &mut Transform)>,
 ) {
     let Ok((mut o, mut tf)) = q.single_mut() else {
         return;
     };
+    if keys.just_pressed(KeyCode::KeyC) {
+        o.follow = match (o.follow, view.follow) {
+            (None, Some(l)) => Some(view.poses[l].translation.vector),
+            _ => None,
+        };
+    }
+    if let (Some(last), Some(l)) = (o.follow, view.follow) {
+        let now = view.poses[l].translation.vector;
+        let d = nalgebra::Vector3::new(now.x - last.x, now.y - last.y, 0.0);
+        o.focus += d;
+        o.home.0 += d;
+        o.follow = Some(now);
+    }
     let d = motion.delta;
     if !ui.pointer_over_panel {
         if buttons.pressed(MouseButton::Left) {

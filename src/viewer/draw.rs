@@ -111,6 +111,32 @@ pub fn spawn(
     if skipped > 0 {
         eprintln!("note: {skipped} mesh visual(s) not drawn (mesh files are not loaded yet)");
     }
+    if let Some(g) = &view.road {
+        use bevy::asset::RenderAssetUsages;
+        use bevy::mesh::{Indices, PrimitiveTopology};
+        let f32s = |v: &[[f64; 3]]| -> Vec<[f32; 3]> {
+            v.iter()
+                .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32])
+                .collect()
+        };
+        let mesh = Mesh::new(
+            PrimitiveTopology::TriangleList,
+            RenderAssetUsages::default(),
+        )
+        .with_inserted_attribute(Mesh::ATTRIBUTE_POSITION, f32s(&g.positions))
+        .with_inserted_attribute(Mesh::ATTRIBUTE_NORMAL, f32s(&g.normals))
+        .with_inserted_indices(Indices::U32(g.indices.clone()));
+        commands.spawn((
+            Mesh3d(meshes.add(mesh)),
+            MeshMaterial3d(materials.add(StandardMaterial {
+                base_color: Color::srgb(0.32, 0.33, 0.35),
+                perceptual_roughness: 0.95,
+                ..default()
+            })),
+            Transform::IDENTITY,
+            ChildOf(root),
+        ));
+    }
     commands.spawn((
         DirectionalLight {
             illuminance: 9000.0,

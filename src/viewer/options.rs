@@ -58,6 +58,10 @@ pub struct ViewOptions {
     /// Hide the panel (clean screenshots).
     #[arg(long)]
     pub hide_panel: bool,
+    /// The camera follows this link along the road (x, y; `C` toggles). Default: the root link
+    /// of a scene with a [vehicle] section.
+    #[arg(long, value_name = "LINK")]
+    pub follow: Option<String>,
     /// Render this many frames, write the window to --screenshot (PNG) and exit.
     #[arg(long, default_value_t = 0)]
     pub frames: u32,

@@ -34,6 +34,25 @@ fn load_model(a: &ViewOptions) -> Result<(Model, Option<Scene>)> {
     }
 }
 
+/// The scene's `[road]` as a grid: 0.25 m along x over the profile's length (flat roads 300 m
+/// from 50 m behind the start), 0.25 m across the tracks and 1.5 m beyond each.
+fn road_grid(scene: &Scene) -> Result<Option<crate::road::mesh::RoadGrid>> {
+    let Some(r) = &scene.spec.road else {
+        return Ok(None);
+    };
+    let surface = r
+        .surface(&scene.dir)
+        .map_err(|e| Error::Input(format!("{}: {e}", scene.file)))?;
+    let x0 = r.start_x_m;
+    let x1 = match (r.kind.as_str(), r.length_m) {
+        (_, Some(l)) => x0 + l,
+        ("csv", None) => x0 + 2000.0,
+        _ => x0 + 300.0,
+    };
+    let half = 0.5 * r.track_m + 1.5;
+    crate::road::mesh::grid(surface.as_ref(), (x0 - 50.0, x1), (-half, half), 0.25, 0.25).map(Some)
+}
+
 /// Elements and closures from the shown link poses (kinematics and replay: no forces).
 pub(super) fn geometry_from_poses(view: &mut View) {
     (view.lines, view.closures) = physics::geometry(view.model, &view.poses);
@@ -151,6 +170,20 @@ pub(super) fn prepare(a: &ViewOptions, stats: Arc<Mutex<FrameStats>>) -> Result<
         // Report a scene that cannot be built now (exit code 2), not later on the thread.
         s.build()?;
     }
+    let road = match &scene {
+        Some(s) => road_grid(s)?,
+        None => None,
+    };
+    let follow = match (&a.follow, &scene) {
+        (Some(name), _) => Some(model.link_index(name).ok_or_else(|| {
+            Error::Input(format!("--follow {name}: no such link in {}", model.source))
+        })?),
+        (None, Some(s)) if s.spec.vehicle.is_some() => {
+            // the root: the link no joint has as its child
+            (0..model.links.len()).find(|&l| model.joints.iter().all(|j| j.child != l))
+        }
+        _ => None,
+    };
     let mut kin = kin;
     let mut start_poses = model.design_poses();
     if let (Some(k), Mode::Kinematics) = (kin.as_mut(), mode) {
@@ -183,6 +216,8 @@ pub(super) fn prepare(a: &ViewOptions, stats: Arc<Mutex<FrameStats>>) -> Result<
         replay,
         force_scale: 1.0,
         ground_z,
+        road,
+        follow,
         stats,
         message: None,
     };

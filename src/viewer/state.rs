@@ -92,6 +92,10 @@ pub struct View {
     pub force_scale: f64,
     /// Ground height, m.
     pub ground_z: f64,
+    /// The scene's road surface as a triangle grid (drawn when present).
+    pub road: Option<crate::road::mesh::RoadGrid>,
+    /// The link the camera follows.
+    pub follow: Option<usize>,
     /// Frame statistics shared with the caller.
     pub stats: Arc<Mutex<FrameStats>>,
     /// The latest error to show.

@@ -71,10 +71,7 @@ impl Cams {
     /// horizontal unit vector `h`.
     fn effective(&mut self, road: &dyn Surface, p: &Vector3<f64>, h: &Vector3<f64>) -> (f64, f64) {
         let n = self.half + self.m;
-        for (k, z) in self.z.iter_mut().enumerate() {
-            let s = (k as f64 - n as f64) * self.delta;
-            *z = road.height(p.x + s * h.x, p.y + s * h.y);
-        }
+        road.heights_along((p.x, p.y), (h.x, h.y), n, self.delta, &mut self.z);
         let cam = |centre: usize, z: &[f64]| -> f64 {
             self.offsets
                 .iter()
