@@ -179,24 +179,26 @@ impl Surface for ProfileSurface {
         }
         // The samples move monotonically along the profile: walk the segment index from the
         // last one instead of locating every sample (the same segment, hence the same value).
-        let mut i = 0usize;
+        let mut i: Option<usize> = None;
         for (k, z) in out.iter_mut().enumerate() {
             let s = (k as f64 - centre as f64) * step;
             let (xw, yw) = (px + s * hx, py + s * hy);
             let d = xw - self.x0;
-            if !(d > x[0]) || d >= x[n - 1] {
+            let Some(mut seg) = i.filter(|_| d > x[0] && d < x[n - 1]) else {
+                // the first sample, and any beyond the ends: located directly
                 let (j, f, _) = self.locate(d);
                 *z = self.height_at(j, f, yw);
-                i = j;
+                i = Some(j);
                 continue;
+            };
+            while seg + 1 < n - 1 && d >= x[seg + 1] {
+                seg += 1;
             }
-            while i + 1 < n - 1 && d >= x[i + 1] {
-                i += 1;
+            while seg > 0 && d < x[seg] {
+                seg -= 1;
             }
-            while i > 0 && d < x[i] {
-                i -= 1;
-            }
-            *z = self.height_at(i, (d - x[i]) / (x[i + 1] - x[i]), yw);
+            *z = self.height_at(seg, (d - x[seg]) / (x[seg + 1] - x[seg]), yw);
+            i = Some(seg);
         }
     }
 
