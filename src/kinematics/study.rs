@@ -160,17 +160,12 @@ pub struct Study {
 impl Study {
     /// Number of variants in the full grid.
     pub fn size(&self) -> usize {
-        self.vary.iter().map(|v| v.values.len()).product()
+        grid_size(&self.vary)
     }
 
     /// Parameter values of variant `index` (last property varies fastest).
-    pub fn params(&self, mut index: usize) -> Vec<f64> {
-        let mut out = vec![0.0; self.vary.len()];
-        for (k, v) in self.vary.iter().enumerate().rev() {
-            out[k] = v.values[index % v.values.len()];
-            index /= v.values.len();
-        }
-        out
+    pub fn params(&self, index: usize) -> Vec<f64> {
+        grid_params(&self.vary, index)
     }
 
     /// Checks names before any work.
@@ -266,6 +261,21 @@ impl Study {
         mark_pareto(&mut out);
         out
     }
+}
+
+/// Number of variants in the full grid of `vary`.
+pub fn grid_size(vary: &[Vary]) -> usize {
+    vary.iter().map(|v| v.values.len()).product()
+}
+
+/// Parameter values of grid variant `index` (last property varies fastest).
+pub fn grid_params(vary: &[Vary], mut index: usize) -> Vec<f64> {
+    let mut out = vec![0.0; vary.len()];
+    for (k, v) in vary.iter().enumerate().rev() {
+        out[k] = v.values[index % v.values.len()];
+        index /= v.values.len();
+    }
+    out
 }
 
 /// Sets `pareto` on the ok variants no other ok variant dominates (all objectives minimised).

@@ -6,7 +6,7 @@
 
 use super::Scene;
 use crate::error::{Error, Result};
-use crate::kinematics::study::{mark_pareto, Variant, Vary};
+use crate::kinematics::study::{grid_params, grid_size, mark_pareto, Variant, Vary};
 use crate::model::Override;
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -129,17 +129,12 @@ impl SceneStudy {
 
     /// Number of variants.
     pub fn size(&self) -> usize {
-        self.vary.iter().map(|v| v.values.len()).product()
+        grid_size(&self.vary)
     }
 
     /// Parameter values of variant `index` (last property varies fastest).
-    pub fn params(&self, mut index: usize) -> Vec<f64> {
-        let mut out = vec![0.0; self.vary.len()];
-        for (k, v) in self.vary.iter().enumerate().rev() {
-            out[k] = v.values[index % v.values.len()];
-            index /= v.values.len();
-        }
-        out
+    pub fn params(&self, index: usize) -> Vec<f64> {
+        grid_params(&self.vary, index)
     }
 
     fn overrides(&self, params: &[f64]) -> Vec<Override> {
