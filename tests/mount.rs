@@ -365,3 +365,39 @@ fn fit_leaf_approximates_the_berg_friction() {
     // A three-parameter leaf law follows the Berg loop over two decades of amplitude to ~20 %.
     assert!(ef < 0.25 && ee < 0.25, "{ef} {ee}");
 }
+
+#[test]
+fn the_kelvin_voigt_equivalent_reproduces_s_and_d_at_its_point_only() {
+    // Eq. (9): a Kelvin–Voigt mount has S = √(k² + (cω)²) and D = π c ω / S; the equivalent of
+    // the shipped front z mount at 60 Hz and 0.1 mm must give the Berg model's S and D there
+    // (both measured by the same time-stepping characterisation) and differ elsewhere.
+    let berg = MountParams::read(&common::repo("urdf/mounts/front_z.toml")).unwrap();
+    let (f, a) = (60.0, 1e-4);
+    let kv = truckdyn::mounts::kelvin_voigt_equivalent(&berg, f, a).unwrap();
+    let set = Characterisation::default();
+    let (want, got) = (
+        characterise(&berg, f, a, &set),
+        characterise(&kv, f, a, &set),
+    );
+    let (es, ed) = (
+        (got.stiffness / want.stiffness - 1.0).abs(),
+        (got.damping / want.damping - 1.0).abs(),
+    );
+    assert!(es < 1e-6 && ed < 1e-6, "S error {es:.2e}, D error {ed:.2e}");
+    let MountParams::KelvinVoigt { k, c } = kv else {
+        panic!("not Kelvin–Voigt: {kv:?}")
+    };
+    let w = 2.0 * PI * f;
+    assert!(((k * k + c * c * w * w).sqrt() / want.stiffness - 1.0).abs() < 1e-6);
+    // At ten times the amplitude the Berg friction softens the mount (S −3 %) and dissipates
+    // more (D +9 %); the equivalent does neither.
+    let (b10, k10) = (
+        characterise(&berg, f, 10.0 * a, &set),
+        characterise(&kv, f, 10.0 * a, &set),
+    );
+    assert!(
+        k10.stiffness > 1.02 * b10.stiffness && k10.damping < 0.95 * b10.damping,
+        "{k10:?} vs {b10:?}"
+    );
+    assert!(truckdyn::mounts::kelvin_voigt_equivalent(&berg, -1.0, a).is_err());
+}

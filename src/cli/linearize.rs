@@ -1,4 +1,5 @@
-//! `truckdyn linearize`: a scene's state space about its static equilibrium.
+//! `truckdyn linearize` and `truckdyn modes`: a scene's state space and normal modes about its
+//! static equilibrium.
 
 use crate::error::Result;
 use crate::scene::Scene;
@@ -67,4 +68,56 @@ pub(super) fn run(a: &LinearizeArgs) -> Result<()> {
             super::emit(&json, None)
         }
     }
+}
+
+/// `modes` flags.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    /// Scene file (TOML).
+    pub scene: PathBuf,
+    /// The link whose kinetic-energy fractions are tabulated (x, y, z, rx, ry, rz at its centre
+    /// of mass, in its own axes).
+    #[arg(long)]
+    pub body: String,
+    /// Frequency at which nonlinear mounts are replaced by their Kelvin–Voigt equivalent (same
+    /// S and D, `truckdyn mount kv`), Hz.
+    #[arg(long, default_value_t = 10.0)]
+    pub mount_freq_hz: f64,
+    /// Amplitude at which nonlinear mounts are replaced by their Kelvin–Voigt equivalent, m.
+    #[arg(long, default_value_t = 1e-4)]
+    pub mount_amplitude_m: f64,
+    /// Write the CSV here instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+pub(super) fn modes(a: &ModesArgs) -> Result<()> {
+    let scene = Scene::load(&a.scene)?;
+    for n in &scene.model.notes {
+        eprintln!("note: {n}");
+    }
+    let t0 = std::time::Instant::now();
+    let modes = scene.modes(&a.body, a.mount_freq_hz, a.mount_amplitude_m)?;
+    eprintln!(
+        "{}: {} modes of the linearised model (mounts as Kelvin–Voigt equivalents at {} Hz, {} m); {:.3} s",
+        scene.file,
+        modes.len(),
+        a.mount_freq_hz,
+        a.mount_amplitude_m,
+        t0.elapsed().as_secs_f64()
+    );
+    let mut s = String::from("mode,freq_hz,damping_ratio,ke_x,ke_y,ke_z,ke_rx,ke_ry,ke_rz\n");
+    for (i, m) in modes.iter().enumerate() {
+        s.push_str(&format!(
+            "{},{:.6},{:.6}",
+            i + 1,
+            m.freq_hz,
+            m.damping_ratio
+        ));
+        for v in m.ke {
+            s.push_str(&format!(",{v:.6}"));
+        }
+        s.push('\n');
+    }
+    super::emit(&s, a.out.as_deref())
 }

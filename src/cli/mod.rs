@@ -78,6 +78,10 @@ pub enum Command {
     /// A, B, C, D with named states (independent joint coordinates and rates), inputs (damper
     /// commands N, driven joints m or rad, forces N, torques N m) and outputs (probe columns).
     Linearize(linearize::LinearizeArgs),
+    /// Normal modes of a scene about its static equilibrium (the linearisation's K, C, M):
+    /// CSV `mode, freq_hz, damping_ratio, ke_x … ke_rz`, ascending frequency, with the
+    /// kinetic-energy fractions of one body (the engine-mount decoupling table).
+    Modes(linearize::ModesArgs),
     /// Tyre property files (.tir): steady-state Magic Formula curves.
     Tyre {
         /// Tyre tool.
@@ -135,6 +139,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
         Command::Mount { tool } => mount::run(&tool),
         Command::Tyre { tool } => tyre::run(&tool),
         Command::Linearize(a) => linearize::run(&a),
+        Command::Modes(a) => linearize::modes(&a),
         Command::Sweep(a) => sweep::run(&a),
         Command::Control { tool } => control::run(&tool),
         Command::Study(a) => study::run(&a),

@@ -1,4 +1,4 @@
-//! `truckdyn mount sd | plot | identify | fit-leaf`: engine-mount characterisation and
+//! `truckdyn mount sd | plot | identify | fit-leaf | kv`: engine-mount characterisation and
 //! parameter identification.
 
 use crate::elements::mount::MountParams;
@@ -32,6 +32,25 @@ pub enum MountTool {
     /// Leaf-spring friction (k_f, k_u, beta) matching a Berg model's friction force amplitude
     /// and energy per cycle over 0.025–2 mm; prints the leaf-model TOML.
     FitLeaf(FitLeafArgs),
+    /// The Kelvin–Voigt mount (k, c) with the same S and D at one frequency and amplitude:
+    /// c = D S / (π ω), k = S √(1 − (D/π)²); prints the kelvin-voigt TOML.
+    Kv(KvArgs),
+}
+
+/// `mount kv` flags.
+#[derive(Debug, Args)]
+pub struct KvArgs {
+    /// A mount parameter file (berg, leaf or kelvin-voigt).
+    pub params: PathBuf,
+    /// Frequency at which S and D are matched, Hz.
+    #[arg(long)]
+    pub freq_hz: f64,
+    /// Amplitude x0 at which S and D are matched, m.
+    #[arg(long)]
+    pub amplitude_m: f64,
+    /// Write the TOML here instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 /// `mount sd` flags.
@@ -139,6 +158,7 @@ pub(super) fn run(tool: &MountTool) -> Result<()> {
         MountTool::Plot(a) => plot_cmd(a),
         MountTool::Identify(a) => identify_cmd(a),
         MountTool::FitLeaf(a) => fit_leaf(a),
+        MountTool::Kv(a) => kv(a),
     }
 }
 
@@ -299,4 +319,26 @@ fn fit_leaf(a: &FitLeafArgs) -> Result<()> {
         100.0 * ee
     );
     super::emit(&leaf.to_toml(), a.out.as_deref().map(Path::new))
+}
+
+fn kv(a: &KvArgs) -> Result<()> {
+    let p = MountParams::read(&a.params)?;
+    let kv = crate::mounts::kelvin_voigt_equivalent(&p, a.freq_hz, a.amplitude_m)
+        .map_err(|e| Error::Input(format!("{}: {e}", a.params.display())))?;
+    let sd = characterise(&p, a.freq_hz, a.amplitude_m, &Characterisation::default());
+    let name = a
+        .params
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let text = format!(
+        "# Kelvin–Voigt equivalent of {name} at {} Hz and {} m (truckdyn mount kv):\n\
+         # S = {:.6e} N/m and D = {:.6e} there, matched by c = D S/(π ω), k = S √(1 − (D/π)²).\n{}",
+        a.freq_hz,
+        a.amplitude_m,
+        sd.stiffness,
+        sd.damping,
+        kv.to_toml()
+    );
+    super::emit(&text, a.out.as_deref())
 }

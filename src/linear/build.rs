@@ -298,8 +298,27 @@ impl<'m> Reducer<'m> {
     }
 }
 
-/// Linearises `model` about its static equilibrium (see the module documentation).
-pub fn linearize(model: &Model, env: &Environment, spec: &LinearizeSpec) -> Result<LinearModel> {
+/// The reduced model at its static equilibrium: stiffness K, damping C and mass M_z in the
+/// independent coordinates, the velocity bases T and T_r there, and the reducer (for
+/// Jacobians of outputs).
+pub(super) struct Equilibrium<'m> {
+    pub red: Reducer<'m>,
+    pub k: DMatrix<f64>,
+    pub c: DMatrix<f64>,
+    pub mz: DMatrix<f64>,
+    pub t: DMatrix<f64>,
+    pub tr: DMatrix<f64>,
+    pub residual: f64,
+    pub iterations: usize,
+}
+
+/// Finds the static equilibrium of `model` (Newton on the reduced forces) and linearises its
+/// forces there: the core shared by [`linearize`] and [`super::modes`].
+pub(super) fn equilibrium<'m>(
+    model: &'m Model,
+    env: &Environment,
+    spec: &LinearizeSpec,
+) -> Result<Equilibrium<'m>> {
     let mut solver = Solver::new(model);
     solver.max_iterations = 100;
     let n = solver.dofs();
@@ -380,7 +399,7 @@ pub fn linearize(model: &Model, env: &Environment, spec: &LinearizeSpec) -> Resu
     let zeros_n = DVector::zeros(n);
     let zeros_r = DVector::zeros(red.driven.len());
     // Stiffness by central differences of the reduced forces.
-    let h = 1e-6;
+    let h = H;
     let stiffness = |red: &mut Reducer| -> Result<DMatrix<f64>> {
         let mut k = DMatrix::zeros(m, m);
         let saved = red.solver.clone();
@@ -437,21 +456,54 @@ pub fn linearize(model: &Model, env: &Environment, spec: &LinearizeSpec) -> Resu
     let k = stiffness(&mut red)?;
     let (t, tr) = red.bases();
     let mz = t.transpose() * red.mass() * &t;
+    // Damping: −Tᵀ ∂Q/∂q̇ T by central differences in the rates.
+    let mut c = DMatrix::zeros(m, m);
+    for col in 0..m {
+        let qd = t.column(col) * HV;
+        let fp = t.transpose() * red.forces(&qd, &zero_in);
+        let fm = t.transpose() * red.forces(&(-&qd), &zero_in);
+        c.set_column(col, &(-(fp - fm) / (2.0 * HV)));
+    }
+    Ok(Equilibrium {
+        red,
+        k,
+        c,
+        mz,
+        t,
+        tr,
+        residual,
+        iterations,
+    })
+}
+
+/// Step of the central differences in the coordinates (m or rad).
+const H: f64 = 1e-6;
+/// Step of the central differences in the rates (m/s or rad/s).
+const HV: f64 = 1e-6;
+
+/// Linearises `model` about its static equilibrium (see the module documentation).
+pub fn linearize(model: &Model, env: &Environment, spec: &LinearizeSpec) -> Result<LinearModel> {
+    let Equilibrium {
+        mut red,
+        k,
+        c,
+        mz,
+        t,
+        tr,
+        residual,
+        iterations,
+    } = equilibrium(model, env, spec)?;
+    let m = red.indep.len();
+    let n = red.n;
+    let (h, hv) = (H, HV);
+    let zero_in: Vec<(LinearInput, f64)> = Vec::new();
+    let zeros_n = DVector::zeros(n);
     let minv = mz.clone().try_inverse().ok_or_else(|| {
         Error::Computation(format!(
             "{}: the reduced mass matrix is singular (a coordinate without inertia)",
             model.source
         ))
     })?;
-    // Damping: −Tᵀ ∂Q/∂q̇ T by central differences in the rates.
-    let hv = 1e-6;
-    let mut c = DMatrix::zeros(m, m);
-    for col in 0..m {
-        let qd = t.column(col) * hv;
-        let fp = t.transpose() * red.forces(&qd, &zero_in);
-        let fm = t.transpose() * red.forces(&(-&qd), &zero_in);
-        c.set_column(col, &(-(fp - fm) / (2.0 * hv)));
-    }
     // Inputs.
     let ni = spec.inputs.len();
     let mut bq = DMatrix::zeros(m, ni); // reduced forces per unit input

@@ -31,9 +31,11 @@
 //! forces do not (a ride linearisation).
 
 mod build;
+mod modes;
 mod output;
 
 pub use build::{linearize, LinearInput, LinearOutput, LinearizeSpec};
+pub use modes::{modes, Mode};
 
 use crate::error::{Error, Result};
 use nalgebra::DMatrix;

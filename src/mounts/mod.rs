@@ -4,8 +4,10 @@
 //! is done *with* them on a virtual test rig.
 
 mod characterise;
+mod equivalent;
 pub mod identify;
 
 pub use characterise::{
     characterise, steady_sd, steady_sd_with, Characterisation, PhaseTable, SdPoint,
 };
+pub use equivalent::{kelvin_voigt_equivalent, with_equivalent_mounts};

@@ -5,8 +5,11 @@
 use super::{InputSection, Scene};
 use crate::elements::Environment;
 use crate::error::Result;
-use crate::linear::{linearize, LinearInput, LinearModel, LinearOutput, LinearizeSpec};
+use crate::linear::{
+    linearize, modes, LinearInput, LinearModel, LinearOutput, LinearizeSpec, Mode,
+};
 use crate::model::{ElementKind, JointKind};
+use crate::mounts::with_equivalent_mounts;
 use nalgebra::{Point3, Vector3};
 
 impl Scene {
@@ -133,14 +136,7 @@ impl Scene {
             }
             outs.retain(|(n, _)| outputs.contains(n));
         }
-        let env = match &self.spec.road {
-            Some(r) => Environment {
-                road: r
-                    .surface(&self.dir)
-                    .map_err(|e| self.err("road", e.to_string()))?,
-            },
-            None => Environment::default(),
-        };
+        let env = self.environment()?;
         let mut lin = linearize(
             m,
             &env,
@@ -159,5 +155,54 @@ impl Scene {
             lin.deflection = c.deflection.iter().filter(|n| keep(n)).cloned().collect();
         }
         Ok(lin)
+    }
+
+    /// The road the elements see (flat without a `[road]`).
+    fn environment(&self) -> Result<Environment> {
+        Ok(match &self.spec.road {
+            Some(r) => Environment {
+                road: r
+                    .surface(&self.dir)
+                    .map_err(|e| self.err("road", e.to_string()))?,
+            },
+            None => Environment::default(),
+        })
+    }
+
+    /// The scene's normal modes about its static equilibrium with the kinetic-energy fractions
+    /// of link `body` ([`crate::linear::modes`]). Driven joints are held at their t = 0 values;
+    /// every nonlinear mount direction is replaced by its Kelvin–Voigt equivalent at
+    /// `mount_freq_hz` and `mount_amp_m` ([`crate::mounts::with_equivalent_mounts`]).
+    pub fn modes(&self, body: &str, mount_freq_hz: f64, mount_amp_m: f64) -> Result<Vec<Mode>> {
+        let b = self.link("--body", body)?;
+        for (flag, v) in [
+            ("--mount-freq-hz", mount_freq_hz),
+            ("--mount-amplitude-m", mount_amp_m),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(self.err(flag, format!("{v} must be a positive number")));
+            }
+        }
+        let mut driven = Vec::new();
+        for (i, inp) in self.spec.inputs.iter().enumerate() {
+            if let InputSection::JointMotion { joint, signal } = inp {
+                let key = format!("inputs[{i}]");
+                let j = self.joint(&key, joint)?;
+                driven.push((j, self.signal(&key, signal, &self.road()?)?.value(0.0)));
+            }
+        }
+        let model = with_equivalent_mounts(&self.model, mount_freq_hz, mount_amp_m)?;
+        modes(
+            &model,
+            &self.environment()?,
+            &LinearizeSpec {
+                gravity: self.spec.solver.gravity_m_s2,
+                driven,
+                inputs: Vec::new(),
+                outputs: Vec::new(),
+                tolerance: 1e-7,
+            },
+            b,
+        )
     }
 }
