@@ -941,3 +941,79 @@ fn run_flags_change_the_road_speed_and_duration() {
         assert!(text(&o.stderr).contains(what), "{}", text(&o.stderr));
     }
 }
+
+#[test]
+fn modes_prints_the_decoupling_table_and_rejects_bad_flags() {
+    let o = truckdyn(&[
+        "modes",
+        "scenes/engine_idle_berg.toml",
+        "--body",
+        "powertrain",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        lines[0],
+        "mode,freq_hz,damping_ratio,ke_x,ke_y,ke_z,ke_rx,ke_ry,ke_rz"
+    );
+    assert_eq!(
+        lines.len(),
+        7,
+        "six rigid-body modes of the powertrain:\n{out}"
+    );
+    let mut last = 0.0;
+    for l in &lines[1..] {
+        let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        assert!(v[1] >= last, "ascending frequency:\n{out}");
+        last = v[1];
+        let sum: f64 = v[3..].iter().sum();
+        assert!((sum - 1.0).abs() < 1e-5, "energy fractions sum to 1: {l}");
+    }
+    for bad in [
+        vec!["modes", "scenes/engine_idle_berg.toml", "--body", "nope"],
+        vec!["modes", "scenes/engine_idle_berg.toml", "--body", "chassis"],
+        vec![
+            "modes",
+            "scenes/engine_idle_berg.toml",
+            "--body",
+            "powertrain",
+            "--mount-freq-hz=0",
+        ],
+    ] {
+        let o = truckdyn(&bad);
+        assert_eq!(o.status.code(), Some(2), "{bad:?}: {}", text(&o.stderr));
+    }
+}
+
+#[test]
+fn compare_statistics_tabulates_the_engine_runs() {
+    let o = truckdyn(&[
+        "compare",
+        "--statistics",
+        "scenes/engine_idle_berg.toml",
+        "scenes/engine_idle_kv.toml",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    for f in [
+        "Δrms %",
+        "transmitted_n",
+        "engine_cm_acc_m_s2",
+        "mount_front_dz_m",
+    ] {
+        assert!(out.contains(f), "missing `{f}` in\n{out}");
+    }
+    let o = truckdyn(&[
+        "compare",
+        "--statistics",
+        "scenes/ride_smooth_ifs.toml",
+        "scenes/engine_idle_kv.toml",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a scene without [statistics]: {}",
+        text(&o.stderr)
+    );
+}

@@ -161,9 +161,15 @@ fn our_urdf_reader_agrees_with_urdf_rs() {
             {
                 continue;
             }
-            // The shipped models' expansions name files relative to urdf/.
+            // The shipped models' expansions name files relative to urdf/, or to
+            // urdf/subsystems/ for the elements the subsystem files write (`../mounts/...`).
             let as_named = if d.ends_with("xacro/expected") {
-                root.join("urdf").join(&name).display().to_string()
+                let dir = if text.contains("\"../mounts/") || text.contains("\"../tyres/") {
+                    root.join("urdf/subsystems")
+                } else {
+                    root.join("urdf")
+                };
+                dir.join(&name).display().to_string()
             } else {
                 name.clone()
             };

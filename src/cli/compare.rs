@@ -1,6 +1,8 @@
 //! `truckdyn compare A1 B1 [A2 B2 ...]`: the percentage differences of Eq. (12) of the thesis
 //! between pairs of runs, in the layout of its Table 2 (rows: comfort columns; per pair two
-//! columns: the weighted r.m.s. and its part above 4 Hz).
+//! columns: the weighted r.m.s. and its part above 4 Hz). With `--statistics`: the scenes'
+//! `[statistics]` figures (r.m.s. and max) and A's difference from B in % of B (the engine
+//! study's table, thesis §3.4).
 
 use crate::analysis::comfort::percentage_difference;
 use crate::error::{Error, Result};
@@ -22,6 +24,10 @@ pub struct CompareArgs {
     /// Threads for the scene runs (default: the machine's cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Compare the `[statistics]` figures instead of `[comfort]`: per column and pair the r.m.s.
+    /// and maximum of both runs and (A − B)/B × 100 % (and of the part above `above_hz`).
+    #[arg(long)]
+    pub statistics: bool,
 }
 
 /// One run's comfort figures by column.
@@ -33,7 +39,7 @@ struct RunFigures {
     columns: Vec<(String, f64, f64)>,
 }
 
-fn stem(p: &Path) -> String {
+pub(super) fn stem(p: &Path) -> String {
     p.file_stem()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_default()
@@ -279,6 +285,9 @@ fn load_all(paths: &[PathBuf], jobs: usize) -> Result<Vec<RunFigures>> {
 }
 
 pub(super) fn run(a: &CompareArgs) -> Result<()> {
+    if a.statistics {
+        return super::compare_stats::run(a);
+    }
     if a.runs.len() % 2 != 0 {
         return Err(Error::Input(format!(
             "compare takes runs in pairs A B; got {} runs",

@@ -6,6 +6,7 @@
 
 mod comfort;
 mod compare;
+mod compare_stats;
 mod control;
 mod linearize;
 pub mod load_args;

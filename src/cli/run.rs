@@ -143,6 +143,7 @@ pub(super) fn run(a: &RunArgs) -> Result<()> {
     let comfort = scene.comfort(&rec)?;
     let transient = scene.transient(&rec)?;
     let frf = scene.frf(&rec)?;
+    let statistics = scene.statistics(&rec)?;
     let summary = serde_json::json!({
         "scene": scene.file,
         "label": scene.spec.comfort.as_ref().and_then(|c| c.label.clone()),
@@ -166,6 +167,10 @@ pub(super) fn run(a: &RunArgs) -> Result<()> {
             .iter()
             .map(|r| serde_json::json!({"column": r.column, "figures": r.figures}))
             .collect::<Vec<_>>()),
+        "statistics": statistics
+            .iter()
+            .map(|(c, f)| serde_json::json!({"column": c, "figures": f}))
+            .collect::<Vec<_>>(),
     });
     let mut comfort_table =
         comfort_table(&comfort, scene.spec.comfort.as_ref().map(|c| c.settle_s));
@@ -175,6 +180,10 @@ pub(super) fn run(a: &RunArgs) -> Result<()> {
     }
     if let Some(t) = &frf {
         comfort_table = Some(comfort_table.unwrap_or_default() + &frf_table(t));
+    }
+    if let Some(st) = &scene.spec.statistics {
+        let t = statistics_table(&statistics, st.from_s);
+        comfort_table = Some(comfort_table.unwrap_or_default() + &t);
     }
     match scene.out_dir(out) {
         Some(dir) => {
@@ -210,6 +219,49 @@ pub(super) fn run(a: &RunArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The `[statistics]` table `truckdyn run` prints after the run.
+fn statistics_table(rows: &[(String, crate::scene::statistics::Statistic)], from_s: f64) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Statistics from {from_s} s (deviation from the window's mean; the column's unit; \
+         *_above: the part above [statistics] above_hz)"
+    );
+    let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(6).max(6);
+    let above = rows.iter().any(|r| r.1.rms_above.is_some());
+    let _ = write!(
+        s,
+        "{:<w$}  {:>12}  {:>12}  {:>12}  {:>11}",
+        "column", "rms", "max", "mean", "dominant_hz"
+    );
+    let _ = writeln!(
+        s,
+        "{}",
+        if above {
+            "     rms_above     max_above"
+        } else {
+            ""
+        }
+    );
+    for (c, f) in rows {
+        let _ = write!(
+            s,
+            "{c:<w$}  {:>12.4e}  {:>12.4e}  {:>12.4e}  {:>11.2}",
+            f.rms, f.max, f.mean, f.dominant_hz
+        );
+        match (f.rms_above, f.max_above) {
+            (Some(r), Some(m)) => {
+                let _ = writeln!(s, "  {r:>12.4e}  {m:>12.4e}");
+            }
+            _ => {
+                let _ = writeln!(s);
+            }
+        }
+    }
+    s
 }
 
 /// The `[frf]` figures `truckdyn run` prints after the comfort table.

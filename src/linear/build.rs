@@ -26,6 +26,13 @@ pub enum LinearInput {
     },
     /// A torque about a revolute or continuous joint's axis, N m.
     Torque(usize),
+    /// A torque on a link about a link-fixed unit axis, N m (no reaction).
+    LinkTorque {
+        /// Link index.
+        link: usize,
+        /// Unit axis in the link frame.
+        axis: Vector3<f64>,
+    },
 }
 
 /// An output of the linear model.
@@ -265,6 +272,17 @@ impl<'m> Reducer<'m> {
                         &Vector3::zeros(),
                         &Vector3::zeros(),
                         &(-t),
+                        &self.solver,
+                    );
+                }
+                LinearInput::LinkTorque { link, axis } => {
+                    let t = f.link[*link].rotation * axis * *u;
+                    add(
+                        &mut q,
+                        *link,
+                        &Vector3::zeros(),
+                        &Vector3::zeros(),
+                        &t,
                         &self.solver,
                     );
                 }

@@ -8,11 +8,82 @@ use crate::model::ElementKind;
 use crate::road::Surface;
 use crate::sim::probes::{Probe, ProbeKind};
 use crate::sim::Signal;
-use crate::sim::{Driver, InitialJoint, JointTorque, Load, Setup, Simulation, SolverSettings};
+use crate::sim::{
+    Driver, InitialJoint, JointTorque, LinkTorque, Load, RootMotion, Setup, Simulation,
+    SolverSettings,
+};
 use nalgebra::{Point3, Vector3};
 use std::sync::Arc;
 
 impl Scene {
+    /// The relative motion of a `body_motion` input (see [`InputSection::BodyMotion`]).
+    fn root_motion(
+        &self,
+        file: &std::path::Path,
+        prefix: &str,
+        from_s: Option<f64>,
+        detrend: bool,
+    ) -> Result<RootMotion> {
+        use nalgebra::{Quaternion, UnitQuaternion};
+        let table = crate::table::Table::read(&self.dir.join(file))?;
+        let t = table.column("t_s")?;
+        let col = |c: &str| table.column(&format!("{prefix}_{c}"));
+        let (x, y, z) = (col("x_m")?, col("y_m")?, col("z_m")?);
+        let (qw, qx, qy, qz) = (col("qw")?, col("qx")?, col("qy")?, col("qz")?);
+        let first = match from_s {
+            Some(f) => t.iter().position(|&v| v >= f).ok_or_else(|| {
+                crate::Error::Input(format!("{}: no row at or after from_s = {f} s", table.file))
+            })?,
+            None => 0,
+        };
+        if t.len() < first + 2 {
+            return Err(crate::Error::Input(format!(
+                "{}: fewer than two rows from the first one used",
+                table.file
+            )));
+        }
+        let pose = |i: usize| -> Result<crate::model::Pose> {
+            let q = Quaternion::new(qw[i], qx[i], qy[i], qz[i]);
+            let finite = [x[i], y[i], z[i]].iter().all(|v| v.is_finite());
+            if !(q.norm() > 0.5 && q.norm() < 2.0 && finite) {
+                return Err(crate::Error::Input(format!(
+                    "{}: row {} ({} = {} s) is not a pose (quaternion norm {})",
+                    table.file,
+                    i + 2,
+                    "t_s",
+                    t[i],
+                    q.norm()
+                )));
+            }
+            Ok(crate::model::Pose::from_parts(
+                Vector3::new(x[i], y[i], z[i]).into(),
+                UnitQuaternion::from_quaternion(q),
+            ))
+        };
+        let last = t.len() - 1;
+        let (p0, pn) = (pose(first)?, pose(last)?);
+        let (t0, tn) = (t[first], t[last]);
+        let drift = if detrend {
+            (pn.translation.vector - p0.translation.vector) / (tn - t0)
+        } else {
+            Vector3::zeros()
+        };
+        let r0 = p0.rotation.inverse();
+        let mut times = Vec::with_capacity(last - first + 1);
+        let mut poses = Vec::with_capacity(last - first + 1);
+        for (i, &ti) in t.iter().enumerate().skip(first) {
+            let p = pose(i)?;
+            let tr = ti - t0;
+            let d = p.translation.vector - p0.translation.vector - drift * tr;
+            times.push(tr);
+            poses.push(crate::model::Pose::from_parts(
+                (r0 * d).into(),
+                r0 * p.rotation,
+            ));
+        }
+        RootMotion::new(times, poses).map_err(|e| e.context(table.file.clone()))
+    }
+
     pub(super) fn joint(&self, key: &str, name: &str) -> Result<usize> {
         self.model
             .joint_index(name)
@@ -179,6 +250,8 @@ impl Scene {
         let mut drivers = Vec::new();
         let mut loads = Vec::new();
         let mut torques = Vec::new();
+        let mut link_torques = Vec::new();
+        let mut root_motion = None;
         for (i, inp) in self.spec.inputs.iter().enumerate() {
             let key = format!("inputs[{i}]");
             match inp {
@@ -221,6 +294,33 @@ impl Scene {
                         force: Box::new(move |t| d * sig.value(t)),
                     });
                 }
+                InputSection::Torque { link, axis, signal } => {
+                    let signal = self.signal(&key, signal, &road)?;
+                    let l = self.link(&key, link)?;
+                    let a = Vector3::from(*axis);
+                    if !(a.norm() > 1e-12) || !a.iter().all(|x| x.is_finite()) {
+                        return Err(self.err(format!("{key}.axis"), "must be a non-zero vector"));
+                    }
+                    link_torques.push(LinkTorque {
+                        link: l,
+                        axis: a.normalize(),
+                        torque: Box::new(move |t| signal.value(t)),
+                    });
+                }
+                InputSection::BodyMotion {
+                    file,
+                    prefix,
+                    from_s,
+                    detrend,
+                } => {
+                    if root_motion.is_some() {
+                        return Err(self.err(&key, "only one body_motion input per scene"));
+                    }
+                    root_motion = Some(
+                        self.root_motion(file, prefix, *from_s, *detrend)
+                            .map_err(|e| self.err(&key, e.to_string()))?,
+                    );
+                }
             }
         }
         let environment = match &self.spec.road {
@@ -238,6 +338,8 @@ impl Scene {
                 drivers,
                 loads,
                 torques,
+                link_torques,
+                root_motion,
                 initial,
                 environment,
                 controllers: match controllers {
@@ -311,12 +413,45 @@ impl Scene {
                         ProbeKind::ClosureReaction { closure }
                     }
                 }
+                "transmitted_force" => {
+                    let link = self.link(&key, &need(&p.link, "link")?)?;
+                    let names = p.elements.clone().unwrap_or_default();
+                    if names.is_empty() {
+                        return Err(self.err(&key, "type \"transmitted_force\" needs `elements`"));
+                    }
+                    let mut elements = Vec::new();
+                    for n in &names {
+                        let e = self.model.element_index(n).ok_or_else(|| {
+                            self.err(
+                                format!("{key}.elements"),
+                                format!("no force element \"{n}\" in {}", self.model.source),
+                            )
+                        })?;
+                        let spec = &self.model.elements[e];
+                        let sign = if spec.a.link == link {
+                            -1.0
+                        } else if spec.b.link == link {
+                            1.0
+                        } else {
+                            return Err(self.err(
+                                format!("{key}.elements"),
+                                format!(
+                                    "element \"{n}\" does not act on link \"{}\"",
+                                    self.model.links[link].name
+                                ),
+                            ));
+                        };
+                        elements.push((e, sign));
+                    }
+                    ProbeKind::TransmittedForce { link, elements }
+                }
                 other => {
                     return Err(self.err(
                         format!("{key}.type"),
                         format!(
                         "unknown probe type \"{other}\" (position, velocity, acceleration, pose, attitude, \
-                             joint, element, closure_gap, closure_reaction, joint_reaction, joint_gap)"
+                             joint, element, closure_gap, closure_reaction, joint_reaction, joint_gap, \
+                             transmitted_force)"
                     ),
                     ))
                 }

@@ -47,6 +47,28 @@ pub struct SceneFile {
     pub transient: Option<TransientSection>,
     /// Frequency responses of recorded columns to one of the inputs.
     pub frf: Option<FrfSection>,
+    /// `[statistics]`.
+    pub statistics: Option<StatisticsSection>,
+}
+
+/// `[statistics]`: r.m.s. and maximum of columns' deviations from their mean over a window,
+/// and of the magnitudes of vector columns (the engine study's table, thesis §3.4).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StatisticsSection {
+    /// Rows before this time are left out (start-up transient), s.
+    #[serde(default)]
+    pub from_s: f64,
+    /// Recorded columns.
+    #[serde(default)]
+    pub columns: Vec<String>,
+    /// Vector probes by name: the magnitude of the deviation of `NAME_x_U`, `NAME_y_U`,
+    /// `NAME_z_U`, reported as `NAME_U`.
+    #[serde(default)]
+    pub magnitudes: Vec<String>,
+    /// Also report the r.m.s. and maximum of the part above this frequency (ideal high-pass
+    /// over the window), Hz: e.g. 30 for the engine-induced band.
+    pub above_hz: Option<f64>,
 }
 
 /// `[transient]`: the response of columns to an event (a bump): peak deviation from the final
@@ -285,6 +307,37 @@ pub enum InputSection {
         /// Magnitude, N.
         signal: Signal,
     },
+    /// A torque `signal(t)` (N m) on `link` about `axis` (link frame, normalised), without a
+    /// reaction (an engine's gas-torque fluctuation on its block).
+    Torque {
+        /// Link name.
+        link: String,
+        /// Axis in the link frame.
+        axis: [f64; 3],
+        /// Torque, N m.
+        signal: Signal,
+    },
+    /// The model's root link follows a recorded rigid motion (a `pose` probe's columns
+    /// `PREFIX_x_m … PREFIX_qz` against `t_s` in a CSV file, e.g. the tractor frame of a ride
+    /// run): the root becomes a kinematic body. The motion is taken relative to the first row
+    /// used (from `from_s`), in that row's axes, so the world starts at its design pose.
+    BodyMotion {
+        /// CSV file (relative to the scene).
+        file: std::path::PathBuf,
+        /// Column prefix (the pose probe's name).
+        prefix: String,
+        /// First time of the file used, s (default its first row).
+        #[serde(default)]
+        from_s: Option<f64>,
+        /// Remove the straight line through the first and last positions used (the steady
+        /// forward drive: a Galilean change of frame, accelerations unchanged). Default true.
+        #[serde(default = "yes")]
+        detrend: bool,
+    },
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// `[[probes]]`.
@@ -305,6 +358,8 @@ pub struct ProbeSection {
     pub joint: Option<String>,
     /// Element (element).
     pub element: Option<String>,
+    /// Elements (transmitted_force).
+    pub elements: Option<Vec<String>>,
     /// Closure (closure_gap, closure_reaction).
     pub closure: Option<String>,
     /// Axes of vector probes, e.g. "z" (default "xyz").

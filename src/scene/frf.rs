@@ -100,11 +100,17 @@ impl Scene {
                 ),
             )
         })?;
-        let signal = match input {
-            super::file::InputSection::JointMotion { signal, .. }
-            | super::file::InputSection::JointTorque { signal, .. }
-            | super::file::InputSection::Force { signal, .. } => signal,
-        };
+        let signal =
+            match input {
+                super::file::InputSection::JointMotion { signal, .. }
+                | super::file::InputSection::JointTorque { signal, .. }
+                | super::file::InputSection::Force { signal, .. }
+                | super::file::InputSection::Torque { signal, .. } => signal,
+                super::file::InputSection::BodyMotion { .. } => return Err(self.err(
+                    "frf.input",
+                    "a recorded body motion is not a reference signal: use a chirp (sine sweep)",
+                )),
+            };
         if matches!(signal, crate::sim::signal::Signal::Road { .. }) {
             return Err(self.err(
                 "frf.input",

@@ -71,6 +71,22 @@ impl Scene {
                     ));
                     nforce += 1;
                 }
+                InputSection::Torque { link, axis, .. } => {
+                    let l = self.link(&key, link)?;
+                    let a = Vector3::from(*axis);
+                    if !(a.norm() > 1e-12) {
+                        return Err(self.err(format!("{key}.axis"), "must be a non-zero vector"));
+                    }
+                    ins.push((
+                        format!("{}_torque_nm", m.links[l].name),
+                        LinearInput::LinkTorque {
+                            link: l,
+                            axis: a.normalize(),
+                        },
+                    ));
+                }
+                // The root is the ground of the linear model, held at its t = 0 pose.
+                InputSection::BodyMotion { .. } => {}
             }
         }
         if !inputs.is_empty() {

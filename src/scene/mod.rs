@@ -14,6 +14,7 @@ pub mod file;
 pub mod frf;
 mod linearize;
 pub mod road;
+pub mod statistics;
 pub mod study;
 
 pub use file::{InitialSection, InputSection, ProbeSection, RunSection, SceneFile, SolverSection};

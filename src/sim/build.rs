@@ -83,12 +83,24 @@ impl Simulation {
             drivers,
             loads,
             torques,
+            link_torques,
+            root_motion,
             initial,
             environment,
             controllers,
             initial_speed_m_s,
             speed_control,
         } = setup;
+        if let Some(t) = link_torques.iter().find(|t| {
+            t.link >= model.links.len()
+                || !(t.axis.norm() > 1e-12)
+                || !t.axis.iter().all(|x| x.is_finite())
+        }) {
+            return Err(Error::Input(format!(
+                "torque on link {}: needs a link of the model and a non-zero axis",
+                t.link
+            )));
+        }
         if let Some(sc) = &speed_control {
             for &j in &sc.joints {
                 let jt = &model.joints[j];
@@ -197,7 +209,11 @@ impl Simulation {
         let mut bodies = Vec::with_capacity(heads.len());
         for (bi, &head) in heads.iter().enumerate() {
             let kind = if bi == link_body[model.root] {
-                BodyKind::Fixed
+                if root_motion.is_some() {
+                    BodyKind::Kinematic
+                } else {
+                    BodyKind::Fixed
+                }
             } else if model
                 .parent_joint(head)
                 .is_some_and(|ji| driven.contains(&ji))
@@ -404,6 +420,8 @@ impl Simulation {
             drivers,
             loads,
             torques,
+            link_torques,
+            root_motion,
             controllers,
             speed_control,
             snap: Vec::new(),

@@ -1,7 +1,9 @@
 //! Inputs to a simulation: prescribed joint motions, external loads, initial conditions.
 
 use crate::elements::Environment;
-use nalgebra::{Point3, Vector3};
+use crate::error::{Error, Result};
+use crate::model::Pose;
+use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 /// A prescribed joint motion: the joint coordinate follows `q(t)`.
 pub struct Driver {
@@ -28,6 +30,78 @@ pub struct JointTorque {
     pub joint: usize,
     /// Torque as a function of time, N m (positive about the joint axis).
     pub torque: Box<dyn Fn(f64) -> f64 + Send>,
+}
+
+/// A torque (N m) on a link about an axis fixed in the link, without a reaction on another
+/// body (e.g. the gas-torque fluctuation on an engine block whose crankshaft reaction leaves
+/// through the driveline).
+pub struct LinkTorque {
+    /// Link index.
+    pub link: usize,
+    /// Unit axis in the link frame.
+    pub axis: Vector3<f64>,
+    /// Torque as a function of time, N m.
+    pub torque: Box<dyn Fn(f64) -> f64 + Send>,
+}
+
+/// A recorded rigid motion that the model's root link follows (the root becomes a kinematic
+/// body): poses at sample times, positions interpolated linearly and rotations by slerp, held
+/// at the ends.
+#[derive(Debug, Clone)]
+pub struct RootMotion {
+    times: Vec<f64>,
+    poses: Vec<Pose>,
+}
+
+impl RootMotion {
+    /// A motion from samples (times strictly increasing, starting at 0 with the identity pose,
+    /// so that the world starts at its design pose).
+    pub fn new(times: Vec<f64>, poses: Vec<Pose>) -> Result<RootMotion> {
+        if times.len() < 2 || times.len() != poses.len() {
+            return Err(Error::Input(format!(
+                "a root motion needs at least two samples with one pose each ({} times, {} poses)",
+                times.len(),
+                poses.len()
+            )));
+        }
+        if let Some(i) = (1..times.len()).find(|&i| !(times[i] > times[i - 1])) {
+            return Err(Error::Input(format!(
+                "root motion: times must increase (row {}: {} after {})",
+                i + 1,
+                times[i],
+                times[i - 1]
+            )));
+        }
+        let p0 = &poses[0];
+        if times[0] != 0.0 || p0.translation.vector.norm() > 1e-12 || p0.rotation.angle() > 1e-12 {
+            return Err(Error::Input(
+                "root motion: the first sample must be the identity pose at t = 0".into(),
+            ));
+        }
+        Ok(RootMotion { times, poses })
+    }
+
+    /// The root's world pose at time `t`.
+    pub fn pose(&self, t: f64) -> Pose {
+        let n = self.times.len();
+        if t <= self.times[0] {
+            return self.poses[0];
+        }
+        if t >= self.times[n - 1] {
+            return self.poses[n - 1];
+        }
+        let i = self.times.partition_point(|&x| x <= t) - 1;
+        let s = (t - self.times[i]) / (self.times[i + 1] - self.times[i]);
+        let (a, b) = (&self.poses[i], &self.poses[i + 1]);
+        let p = a.translation.vector.lerp(&b.translation.vector, s);
+        let r: UnitQuaternion<f64> = a.rotation.slerp(&b.rotation, s);
+        Pose::from_parts(p.into(), r)
+    }
+
+    /// The last sample time, s.
+    pub fn duration(&self) -> f64 {
+        self.times[self.times.len() - 1]
+    }
 }
 
 /// Initial coordinate and rate of a one-DoF joint.
@@ -88,6 +162,10 @@ pub struct Setup {
     pub loads: Vec<Load>,
     /// Torques about joint axes.
     pub torques: Vec<JointTorque>,
+    /// Torques on links about link-fixed axes.
+    pub link_torques: Vec<LinkTorque>,
+    /// A recorded motion of the root link (then a kinematic body instead of the fixed ground).
+    pub root_motion: Option<RootMotion>,
     /// Initial joint coordinates and rates.
     pub initial: Vec<InitialJoint>,
     /// The road and other surroundings of the force elements.

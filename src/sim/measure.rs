@@ -103,6 +103,15 @@ impl Simulation {
         }
     }
 
+    /// A link's world pose when the element forces were last evaluated (the start of the last
+    /// sub-step; the current pose before the first step).
+    pub fn link_pose_at_forces(&self, link: usize) -> crate::model::Pose {
+        match self.snap.get(self.link_body[link]) {
+            Some(b) => b.pose * self.link_offset[link],
+            None => self.link_pose(link),
+        }
+    }
+
     /// The latest wrench of element `e` on its body B (world, at B's point).
     pub fn element_wrench(&self, e: usize) -> Wrench {
         self.wrenches[e]

@@ -13,7 +13,9 @@ pub mod signal;
 mod timings;
 pub mod world;
 
-pub use inputs::{Driver, InitialJoint, JointTorque, Load, Setup, SpeedControl};
+pub use inputs::{
+    Driver, InitialJoint, JointTorque, LinkTorque, Load, RootMotion, Setup, SpeedControl,
+};
 pub use settings::{JointMode, SolverSettings};
 pub use signal::Signal;
 pub use timings::StepTimings;

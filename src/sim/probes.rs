@@ -80,6 +80,17 @@ pub enum ProbeKind {
         /// Element index.
         element: usize,
     },
+    /// The dynamic force some elements transmit to a link (thesis Eq. 11): the sum of their
+    /// forces on the link, in the link's axes, less its value at the first sample (the static
+    /// preloads when the run starts at the design pose); columns x, y, z and the magnitude
+    /// `total` = F_T.
+    TransmittedForce {
+        /// Link index.
+        link: usize,
+        /// Elements with the sign of their force on the link: +1 when the link is the element's
+        /// body B, −1 when it is A.
+        elements: Vec<(usize, f64)>,
+    },
 }
 
 /// A named probe with the axes it reports.
@@ -92,6 +103,7 @@ pub struct Probe {
     /// For vector quantities, which of x, y, z to report (default all).
     pub axes: Vec<usize>,
     prev_vel: Option<Vector3<f64>>,
+    base: Option<Vector3<f64>>,
 }
 
 impl Probe {
@@ -102,6 +114,7 @@ impl Probe {
             kind,
             axes: vec![0, 1, 2],
             prev_vel: None,
+            base: None,
         }
     }
 
@@ -163,6 +176,10 @@ impl Probe {
                 vec![format!("{}_gap_m", self.name)]
             }
             ProbeKind::LineForce { .. } => vec![format!("{}_line_force_n", self.name)],
+            ProbeKind::TransmittedForce { .. } => ["x_n", "y_n", "z_n", "total_n"]
+                .iter()
+                .map(|c| format!("{}_{c}", self.name))
+                .collect(),
             ProbeKind::Pose { .. } => ["x_m", "y_m", "z_m", "qw", "qx", "qy", "qz"]
                 .iter()
                 .map(|c| format!("{}_{c}", self.name))
@@ -234,6 +251,17 @@ impl Probe {
                 out.extend(f.iter().chain(m.iter()));
             }
             ProbeKind::LineForce { element } => out.push(sim.element_line_force(*element)),
+            ProbeKind::TransmittedForce { link, elements } => {
+                let mut f = Vector3::zeros();
+                for &(e, sign) in elements {
+                    f += sim.element_wrench(e).force * sign;
+                }
+                // In the link's axes at the time the forces were evaluated.
+                let f = sim.link_pose_at_forces(*link).rotation.inverse() * f;
+                let base = *self.base.get_or_insert(f);
+                let d = f - base;
+                out.extend([d.x, d.y, d.z, d.norm()]);
+            }
             ProbeKind::Attitude { link, relative_to } => {
                 let mut r = sim.link_pose(*link).rotation;
                 if let Some(b) = relative_to {

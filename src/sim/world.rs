@@ -84,6 +84,8 @@ pub struct Simulation {
     pub(super) drivers: Vec<Driver>,
     pub(super) loads: Vec<Load>,
     pub(super) torques: Vec<JointTorque>,
+    pub(super) link_torques: Vec<super::inputs::LinkTorque>,
+    pub(super) root_motion: Option<super::inputs::RootMotion>,
     pub(super) controllers: Vec<super::control::ControlLoop>,
     pub(super) speed_control: Option<super::inputs::SpeedControl>,
     pub(super) snap: Vec<BodySnap>,
@@ -144,7 +146,14 @@ impl Simulation {
     fn substep(&mut self) -> Result<()> {
         let h = self.params.dt;
         let t_next = self.t + h;
-        // 1. Prescribed motions for the end of the sub-step.
+        // 1. Prescribed motions for the end of the sub-step: the root's recorded motion first
+        //    (the drivers' parents are fixed to it).
+        if let Some(m) = &self.root_motion {
+            let root = self.model.root;
+            let pose = m.pose(t_next) * self.link_offset[root].inverse();
+            let hd = self.bodies[self.link_body[root]].handle;
+            self.rigid_bodies[hd].set_next_kinematic_position(pose_to_rapier(&pose));
+        }
         for d in &self.drivers {
             let j = &self.model.joints[d.joint];
             let qv = (d.q)(t_next);
@@ -280,6 +289,14 @@ impl Simulation {
                 if b.kind == BodyKind::Dynamic {
                     self.rigid_bodies[b.handle].add_torque(to_rapier(&(tau * sign)), true);
                 }
+            }
+        }
+        for lt in &self.link_torques {
+            let b = &self.bodies[self.link_body[lt.link]];
+            if b.kind == BodyKind::Dynamic {
+                let axis = self.link_pose(lt.link).rotation * lt.axis;
+                let tau = axis * (lt.torque)(self.t);
+                self.rigid_bodies[b.handle].add_torque(to_rapier(&tau), true);
             }
         }
         if let Some(mut sc) = self.speed_control.take() {

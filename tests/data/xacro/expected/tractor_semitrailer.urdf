@@ -151,13 +151,13 @@
     <truckdyn:body_a link="frame" xyz="-0.05 0 0.9"/>
     <truckdyn:body_b link="powertrain" xyz="-0.05 0 0.9"/>
   </truckdyn:mount>
-  <truckdyn:mount name="engine_mount_rear_left" params_x="../mounts/rear_x.toml" params_y="../mounts/rear_y.toml" params_z="../mounts/rear_z.toml" preload="0 0 7082.82">
-    <truckdyn:body_a link="frame" xyz="-1.3 0.45 0.95"/>
-    <truckdyn:body_b link="powertrain" xyz="-1.3 0.45 0.95"/>
+  <truckdyn:mount name="engine_mount_rear_left" params_x="../mounts/rear_x.toml" params_y="../mounts/rear_y.toml" params_z="../mounts/rear_z.toml" preload="0 0.0 7082.82">
+    <truckdyn:body_a link="frame" rpy="0 0 0" xyz="-1.3 0.45 0.95"/>
+    <truckdyn:body_b link="powertrain" rpy="0 0 0" xyz="-1.3 0.45 0.95"/>
   </truckdyn:mount>
-  <truckdyn:mount name="engine_mount_rear_right" params_x="../mounts/rear_x.toml" params_y="../mounts/rear_y.toml" params_z="../mounts/rear_z.toml" preload="0 0 7082.82">
-    <truckdyn:body_a link="frame" xyz="-1.3 -0.45 0.95"/>
-    <truckdyn:body_b link="powertrain" xyz="-1.3 -0.45 0.95"/>
+  <truckdyn:mount name="engine_mount_rear_right" params_x="../mounts/rear_x.toml" params_y="../mounts/rear_y.toml" params_z="../mounts/rear_z.toml" preload="0 0.0 7082.82">
+    <truckdyn:body_a link="frame" rpy="0 0 0" xyz="-1.3 -0.45 0.95"/>
+    <truckdyn:body_b link="powertrain" rpy="0 0 0" xyz="-1.3 -0.45 0.95"/>
   </truckdyn:mount>
   <link name="upper_arm_left">
     <inertial>

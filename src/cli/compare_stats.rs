@@ -1,0 +1,312 @@
+//! `truckdyn compare --statistics A1 B1 [A2 B2 ...]`: the `[statistics]` figures of pairs of
+//! runs side by side with A's difference from B in % of B.
+
+use super::compare::{stem, CompareArgs};
+use crate::error::{Error, Result};
+use crate::scene::statistics::Statistic;
+use crate::scene::Scene;
+use std::path::{Path, PathBuf};
+
+/// One run's statistics.
+#[derive(Debug, Clone)]
+struct RunStats {
+    file: String,
+    label: String,
+    rows: Vec<(String, Statistic)>,
+}
+
+fn from_scene(path: &Path) -> Result<RunStats> {
+    let scene = Scene::load(path)?;
+    if scene.spec.statistics.is_none() {
+        return Err(Error::Scene {
+            file: scene.file.clone(),
+            key: "statistics".into(),
+            msg: "`truckdyn compare --statistics` needs a [statistics] section".into(),
+        });
+    }
+    let rec = scene.run(&mut |_| {})?;
+    Ok(RunStats {
+        file: scene.file.clone(),
+        label: stem(path),
+        rows: scene.statistics(&rec)?,
+    })
+}
+
+fn from_summary(path: &Path) -> Result<RunStats> {
+    let file = path.display().to_string();
+    let bad = |msg: String| Error::Input(format!("{file}: {msg}"));
+    if std::fs::metadata(path).is_ok_and(|m| m.len() > 64 << 20) {
+        return Err(bad("larger than 64 MiB: not a run summary".into()));
+    }
+    let text = crate::error::read_file(path)?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    let rows = v
+        .get("statistics")
+        .and_then(|c| c.as_array())
+        .filter(|a| !a.is_empty())
+        .ok_or_else(|| bad("no `statistics` (was the scene run with [statistics]?)".into()))?;
+    let mut out = Vec::new();
+    for (i, r) in rows.iter().enumerate() {
+        let f = r.get("figures");
+        let num = |k: &str| f.and_then(|f| f.get(k)).and_then(|x| x.as_f64());
+        let col = r.get("column").and_then(|c| c.as_str());
+        match (col, num("rms"), num("max"), num("mean")) {
+            (Some(c), Some(rms), Some(max), Some(mean)) => out.push((
+                c.to_string(),
+                Statistic {
+                    rms,
+                    max,
+                    mean,
+                    dominant_hz: num("dominant_hz").unwrap_or(0.0),
+                    rms_above: num("rms_above"),
+                    max_above: num("max_above"),
+                },
+            )),
+            _ => {
+                return Err(bad(format!(
+                    "statistics[{i}] lacks column, rms, max or mean"
+                )))
+            }
+        }
+    }
+    let label = path
+        .parent()
+        .map(stem)
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| stem(path));
+    Ok(RunStats {
+        file,
+        label,
+        rows: out,
+    })
+}
+
+fn load(path: &Path) -> Result<RunStats> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("json") => from_summary(path),
+        Some("toml") => from_scene(path),
+        _ => Err(Error::Input(format!(
+            "{}: expected a scene (.toml) or a run's summary.json",
+            path.display()
+        ))),
+    }
+}
+
+/// A's difference from B in % of B.
+fn rel(a: f64, b: f64) -> f64 {
+    if b == 0.0 {
+        if a == 0.0 {
+            0.0
+        } else {
+            f64::NAN
+        }
+    } else {
+        (a - b) / b * 100.0
+    }
+}
+
+/// One pair's result for one column.
+#[derive(Debug, Clone, serde::Serialize)]
+struct Cell {
+    column: String,
+    pair: usize,
+    a_label: String,
+    b_label: String,
+    a_rms: f64,
+    b_rms: f64,
+    delta_rms_pct: f64,
+    a_max: f64,
+    b_max: f64,
+    delta_max_pct: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    delta_rms_above_pct: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    delta_max_above_pct: Option<f64>,
+}
+
+fn table(runs: &[RunStats]) -> Result<Vec<Cell>> {
+    let mut cells = Vec::new();
+    for (i, p) in runs.chunks(2).enumerate() {
+        let (a, b) = (&p[0], &p[1]);
+        for (col, fa) in &a.rows {
+            let Some((_, fb)) = b.rows.iter().find(|(c, _)| c == col) else {
+                continue;
+            };
+            let both = |x: Option<f64>, y: Option<f64>| x.zip(y).map(|(x, y)| rel(x, y));
+            cells.push(Cell {
+                column: col.clone(),
+                pair: i + 1,
+                a_label: a.label.clone(),
+                b_label: b.label.clone(),
+                a_rms: fa.rms,
+                b_rms: fb.rms,
+                delta_rms_pct: rel(fa.rms, fb.rms),
+                a_max: fa.max,
+                b_max: fb.max,
+                delta_max_pct: rel(fa.max, fb.max),
+                delta_rms_above_pct: both(fa.rms_above, fb.rms_above),
+                delta_max_above_pct: both(fa.max_above, fb.max_above),
+            });
+        }
+    }
+    if cells.is_empty() {
+        return Err(Error::Input(
+            "the runs of a pair have no [statistics] column in common".into(),
+        ));
+    }
+    Ok(cells)
+}
+
+fn render(runs: &[RunStats], cells: &[Cell]) -> String {
+    use std::fmt::Write;
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "Δ = (A − B) / B × 100 % of the r.m.s. and max of each column's deviation from its mean"
+    );
+    let above = cells.iter().any(|c| c.delta_rms_above_pct.is_some());
+    let w = cells
+        .iter()
+        .map(|c| c.column.len())
+        .max()
+        .unwrap_or(6)
+        .max(6);
+    for (i, p) in runs.chunks(2).enumerate() {
+        let _ = writeln!(t, "pair {}: A = {}, B = {}", i + 1, p[0].file, p[1].file);
+        let _ = write!(
+            t,
+            "{:<w$}  {:>11}  {:>11}  {:>7}  {:>11}  {:>11}  {:>7}",
+            "column", "A rms", "B rms", "Δrms %", "A max", "B max", "Δmax %"
+        );
+        let _ = writeln!(
+            t,
+            "{}",
+            if above {
+                "  Δrms_above %  Δmax_above %"
+            } else {
+                ""
+            }
+        );
+        for c in cells.iter().filter(|c| c.pair == i + 1) {
+            let _ = write!(
+                t,
+                "{:<w$}  {:>11.4e}  {:>11.4e}  {:>7.1}  {:>11.4e}  {:>11.4e}  {:>7.1}",
+                c.column, c.a_rms, c.b_rms, c.delta_rms_pct, c.a_max, c.b_max, c.delta_max_pct
+            );
+            match (c.delta_rms_above_pct, c.delta_max_above_pct) {
+                (Some(r), Some(m)) => {
+                    let _ = writeln!(t, "  {r:>12.1}  {m:>12.1}");
+                }
+                _ => {
+                    let _ = writeln!(t);
+                }
+            }
+        }
+    }
+    t
+}
+
+fn to_csv(cells: &[Cell]) -> String {
+    let mut s = String::from(
+        "column,pair,a_label,b_label,a_rms,b_rms,delta_rms_pct,a_max,b_max,delta_max_pct,delta_rms_above_pct,delta_max_above_pct\n",
+    );
+    let o = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+    for c in cells {
+        s.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            c.column,
+            c.pair,
+            c.a_label,
+            c.b_label,
+            c.a_rms,
+            c.b_rms,
+            c.delta_rms_pct,
+            c.a_max,
+            c.b_max,
+            c.delta_max_pct,
+            o(c.delta_rms_above_pct),
+            o(c.delta_max_above_pct)
+        ));
+    }
+    s
+}
+
+fn load_all(paths: &[PathBuf], jobs: usize) -> Result<Vec<RunStats>> {
+    use rayon::prelude::*;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| Error::Computation(format!("thread pool: {e}")))?;
+    pool.install(|| {
+        paths
+            .par_iter()
+            .map(|p| {
+                let r = load(p);
+                if let Ok(r) = &r {
+                    eprintln!("{}: done", r.file);
+                }
+                r
+            })
+            .collect()
+    })
+}
+
+pub(super) fn run(a: &CompareArgs) -> Result<()> {
+    if a.runs.len() % 2 != 0 {
+        return Err(Error::Input(format!(
+            "compare takes runs in pairs A B; got {} runs",
+            a.runs.len()
+        )));
+    }
+    let jobs = a.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    let runs = load_all(&a.runs, jobs)?;
+    let cells = table(&runs)?;
+    print!("{}", render(&runs, &cells));
+    if let Some(dir) = &a.out {
+        super::create_dir(dir)?;
+        super::emit(&to_csv(&cells), Some(&dir.join("compare.csv")))?;
+        let json = serde_json::to_string_pretty(&cells).unwrap_or_default();
+        super::emit(&json, Some(&dir.join("compare.json")))?;
+        eprintln!("wrote {}", dir.join("compare.csv").display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn differences_are_in_percent_of_b() {
+        let st = |rms: f64, max: f64| Statistic {
+            rms,
+            max,
+            mean: 0.0,
+            dominant_hz: 0.0,
+            rms_above: None,
+            max_above: None,
+        };
+        let runs = vec![
+            RunStats {
+                file: "a".into(),
+                label: "a".into(),
+                rows: vec![("f_n".into(), st(1.2, 3.0))],
+            },
+            RunStats {
+                file: "b".into(),
+                label: "b".into(),
+                rows: vec![("f_n".into(), st(1.0, 4.0)), ("g_n".into(), st(1.0, 1.0))],
+            },
+        ];
+        let cells = table(&runs).unwrap();
+        assert_eq!(cells.len(), 1);
+        assert!((cells[0].delta_rms_pct - 20.0).abs() < 1e-12);
+        assert!((cells[0].delta_max_pct + 25.0).abs() < 1e-12);
+        assert!(render(&runs, &cells).contains("20.0"));
+    }
+}
