@@ -240,3 +240,69 @@ fn halving_the_step_changes_the_transmitted_force_by_less_than_1_percent() {
         "F_T rms {e1:.2e}, above 30 Hz {e2:.2e}"
     );
 }
+
+#[test]
+fn actuators_at_zero_are_the_passive_system_and_saturate_at_500_n() {
+    let figures = |name: &str, set: &[(&str, &str)]| {
+        let ov: Vec<truckdyn::model::Override> = set
+            .iter()
+            .map(|(n, v)| truckdyn::model::Override {
+                name: n.to_string(),
+                value: v.to_string(),
+            })
+            .collect();
+        let mut s = Scene::load_with(&common::repo(&format!("scenes/{name}.toml")), &ov).unwrap();
+        s.spec.run.duration_s = 2.0;
+        let rec = s.run(&mut |_| {}).unwrap();
+        let st = s.statistics(&rec).unwrap();
+        (
+            st.iter().find(|(c, _)| c == "transmitted_n").unwrap().1,
+            rec,
+        )
+    };
+    let (passive, _) = figures("engine_smooth_berg", &[]);
+    let (zero, _) = figures("engine_smooth_adaptronic", &[]);
+    assert_eq!(passive.rms, zero.rms, "zero coefficients add nothing");
+    assert_eq!(passive.max, zero.max);
+    // A very stiff rear actuator saturates: |F_a| reaches and never exceeds 500 N.
+    let (_, rec) = figures("engine_smooth_adaptronic", &[("act_rear_a", "1e9")]);
+    let f = col(&rec, "actuator_rear_force_n");
+    let peak = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert_eq!(peak, 500.0);
+    assert!(f.iter().filter(|v| v.abs() == 500.0).count() > 100);
+}
+
+#[test]
+fn the_optimiser_finds_at_least_the_best_grid_point_of_a_one_parameter_study() {
+    use truckdyn::scene::study::{Objective, SceneStudy};
+    let scene = common::repo("scenes/engine_smooth_adaptronic.toml");
+    let study = |vary: &str| SceneStudy {
+        scenes: vec![scene.clone()],
+        fixed: Vec::new(),
+        vary: vec![vary.parse().unwrap()],
+        objectives: vec![Objective::parse(
+            "transmitted_n:stat_rms",
+            &["engine_smooth_adaptronic".to_string()],
+        )
+        .unwrap()],
+        duration_s: Some(2.0),
+    };
+    // The grid: 21 values of the rear actuator's stiffness term, in parallel.
+    let grid = study("act_rear_a=-1e6:1e6:21");
+    let vs = grid.run(0, 1, None, &|_| {}).unwrap();
+    let best_grid = vs
+        .iter()
+        .map(|v| v.objectives[0])
+        .fold(f64::INFINITY, f64::min);
+    let opt = grid.optimize(40).unwrap();
+    assert!(opt.history.len() <= 40);
+    assert_eq!(opt.start.params, vec![0.0]);
+    // Nelder–Mead on a smooth 1-D cost lands at or below the grid's best (0.1 % slack: the
+    // grid point can sit closer to the minimum than the simplex's last step).
+    let best = opt.best.objectives[0];
+    assert!(
+        best <= best_grid * 1.001,
+        "optimum {best} vs best of the grid {best_grid}"
+    );
+    assert!(best < opt.start.objectives[0]);
+}

@@ -36,7 +36,8 @@ pub struct StudyArgs {
     /// joined by + are summed; SCENE is a scene file's stem (needed with several scenes);
     /// FIGURE: weighted_rms (default, m/s²), above_4hz (m/s²), vdv (m/s^1.75), mtvv (m/s²), rms
     /// (m/s²) from [comfort]; frf_weighted_rms, frf_peak, frf_weighted_peak (column unit per
-    /// reference unit) from [frf]; peak_dev (column unit), settling_s (s) from [transient].
+    /// reference unit) from [frf]; peak_dev (column unit), settling_s (s) from [transient];
+    /// stat_rms, stat_max, stat_rms_above, stat_max_above (column unit) from [statistics].
     #[arg(long)]
     pub objective: Vec<String>,
     /// With --scene: run every scene for this long instead of its run.duration_s, s.
@@ -54,6 +55,15 @@ pub struct StudyArgs {
     /// Evaluate shard I of N (variants with index % N == I), e.g. 0/4.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
+    /// With --scene: instead of the grid, minimise the first objective by Nelder–Mead over the
+    /// box of the --vary ranges (FROM and TO bound each property, the start is its middle grid
+    /// value); prints the start and the optimum with every objective; --out writes
+    /// optimize.csv (every evaluation).
+    #[arg(long, requires = "scene")]
+    pub optimize: bool,
+    /// With --optimize: the largest number of scene evaluations.
+    #[arg(long, default_value_t = 200)]
+    pub max_evals: usize,
     /// Output folder: study.csv (and study.png with two or more objectives).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -220,6 +230,9 @@ fn run_scenes(a: &StudyArgs, shard: usize, count: usize) -> Result<()> {
         objectives,
         duration_s: a.duration,
     };
+    if a.optimize {
+        return optimize(a, &st);
+    }
     st.check()?;
     let total = (0..st.size()).filter(|i| i % count == shard).count();
     let bar = indicatif::ProgressBar::with_draw_target(
@@ -243,4 +256,67 @@ fn run_scenes(a: &StudyArgs, shard: usize, count: usize) -> Result<()> {
         Some(dir) => write(dir, &names, &objectives, &vs),
         None => super::emit(&study::to_csv(&names, &objectives, &vs), None),
     }
+}
+
+/// `study --scene ... --optimize`.
+fn optimize(a: &StudyArgs, st: &crate::scene::study::SceneStudy) -> Result<()> {
+    let t0 = std::time::Instant::now();
+    let opt = st.optimize(a.max_evals)?;
+    let names: Vec<String> = st.vary.iter().map(|v| v.name.clone()).collect();
+    let objectives: Vec<String> = st.objectives.iter().map(|o| o.name.clone()).collect();
+    eprintln!(
+        "Nelder–Mead on `{}`: {} evaluations in {:.1} s",
+        objectives[0],
+        opt.history.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    let mut t = String::new();
+    use std::fmt::Write;
+    let w = names
+        .iter()
+        .chain(&objectives)
+        .map(|n| n.len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
+    let _ = writeln!(
+        t,
+        "{:<w$}  {:>14}  {:>14}  {:>8}",
+        "", "start", "optimum", "change %"
+    );
+    for (i, n) in names.iter().enumerate() {
+        let _ = writeln!(
+            t,
+            "{n:<w$}  {:>14.6e}  {:>14.6e}",
+            opt.start.params[i], opt.best.params[i]
+        );
+    }
+    for (i, n) in objectives.iter().enumerate() {
+        let (s0, s1) = (opt.start.objectives[i], opt.best.objectives[i]);
+        let _ = writeln!(
+            t,
+            "{n:<w$}  {s0:>14.6e}  {s1:>14.6e}  {:>8.2}",
+            (s1 - s0) / s0 * 100.0
+        );
+    }
+    print!("{t}");
+    if let Some(dir) = &a.out {
+        super::create_dir(dir)?;
+        let mut csv = String::from("evaluation");
+        for n in names.iter().chain(&objectives) {
+            csv.push(',');
+            csv.push_str(n);
+        }
+        csv.push('\n');
+        for (k, e) in opt.history.iter().enumerate() {
+            csv.push_str(&k.to_string());
+            for v in e.params.iter().chain(&e.objectives) {
+                csv.push_str(&format!(",{v}"));
+            }
+            csv.push('\n');
+        }
+        super::emit(&csv, Some(&dir.join("optimize.csv")))?;
+        eprintln!("wrote {}", dir.join("optimize.csv").display());
+    }
+    Ok(())
 }

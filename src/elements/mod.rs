@@ -11,6 +11,7 @@
 //! arm in `model/extensions.rs`, a file here implementing [`ForceElement`], and one arm in
 //! [`instantiate`].
 
+mod actuator;
 mod bushing;
 mod leaf_spring;
 pub mod mount;
@@ -19,6 +20,7 @@ mod semi_active_damper;
 mod spring_damper;
 pub mod tyre;
 
+pub use actuator::Actuator;
 pub use bushing::Bushing;
 pub use leaf_spring::LeafSpring;
 pub use semi_active_damper::SemiActiveDamper;
@@ -139,6 +141,15 @@ pub fn instantiate(
             Box::new(mount::Mount3d::new(params, d0).with_preload(Vector3::from(*preload)))
         }
         ElementKind::LeafSpring(l) => Box::new(LeafSpring::new(l, design.0.inverse() * design.1)),
+        ElementKind::Actuator {
+            coeffs,
+            f_max,
+            axis,
+        } => {
+            let e = design.0.rotation * axis.into_inner();
+            let x0 = (design.1.translation.vector - design.0.translation.vector).dot(&e);
+            Box::new(Actuator::new(*coeffs, *f_max, *axis, x0))
+        }
         ElementKind::SemiActiveDamper(d) => Box::new(SemiActiveDamper::new(
             d,
             (design.1.translation.vector - design.0.translation.vector).norm(),

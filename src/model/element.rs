@@ -54,6 +54,17 @@ pub enum ElementKind {
         /// body B in frame A's axes, N.
         preload: [f64; 3],
     },
+    /// The adaptronic mount's actuator (thesis Eq. 10): F_a = clamp(a x + b x² + c ẋ + d ẋ²,
+    /// ±f_max) along an axis of frame A, x the displacement of B along it from the design pose.
+    /// `truckdyn:actuator`.
+    Actuator {
+        /// a (N/m), b (N/m²), c (N s/m), d (N s²/m²).
+        coeffs: [f64; 4],
+        /// Force limit, N.
+        f_max: f64,
+        /// Unit axis in frame A.
+        axis: nalgebra::Unit<nalgebra::Vector3<f64>>,
+    },
     /// A Magic Formula 5.2 tyre on the wheel link B rolling on the road (A is the ground).
     /// `truckdyn:tyre`.
     Tyre(Box<TyreSpec>),
@@ -142,6 +153,7 @@ impl ElementKind {
             ElementKind::SpringDamper { .. } => "spring_damper",
             ElementKind::Bushing { .. } => "bushing",
             ElementKind::Mount { .. } => "mount",
+            ElementKind::Actuator { .. } => "actuator",
             ElementKind::Tyre(_) => "tyre",
             ElementKind::LeafSpring(_) => "leaf_spring",
             ElementKind::SemiActiveDamper(_) => "semi_active_damper",

@@ -23,6 +23,7 @@ pub const ELEMENT_TAGS: &[&str] = &[
     "tyre",
     "leaf_spring",
     "semi_active_damper",
+    "actuator",
 ];
 
 /// Tags reserved for element kinds that later versions add.
@@ -760,6 +761,33 @@ fn element(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
             }
         }
         "leaf_spring" => ElementKind::LeafSpring(leaf_spring(src, n)?),
+        "actuator" => {
+            only_attrs(src, n, &["name", "a", "b", "c", "d", "f_max", "axis"])?;
+            let mut coeffs = [0.0; 4];
+            for (k, a) in ["a", "b", "c", "d"].iter().enumerate() {
+                coeffs[k] = opt_num(src, n, a)?.unwrap_or(0.0);
+            }
+            let f_max = req_num(src, n, "f_max")?;
+            if !(f_max > 0.0) {
+                return Err(err(src, n, format!("f_max=\"{f_max}\" must be positive")));
+            }
+            let v = attr::numbers(src, n, "axis", 3)?.ok_or_else(|| {
+                err(
+                    src,
+                    n,
+                    "missing `axis` (a direction in frame A, e.g. \"0 0 1\")",
+                )
+            })?;
+            let v = nalgebra::Vector3::new(v[0], v[1], v[2]);
+            if !(v.norm() > 1e-12) {
+                return Err(err(src, n, "axis=\"0 0 0\" is not a direction"));
+            }
+            ElementKind::Actuator {
+                coeffs,
+                f_max,
+                axis: nalgebra::Unit::new_normalize(v),
+            }
+        }
         "semi_active_damper" => {
             only_attrs(
                 src,

@@ -13,6 +13,7 @@ pub mod control;
 pub mod file;
 pub mod frf;
 mod linearize;
+pub mod optimize;
 pub mod road;
 pub mod statistics;
 pub mod study;

@@ -26,6 +26,19 @@ pub const FIGURES: &[(&str, &str)] = &[
     ("frf_weighted_peak", "[frf] largest weighted gain"),
     ("peak_dev", "[transient] peak deviation"),
     ("settling_s", "[transient] settling time, s"),
+    (
+        "stat_rms",
+        "[statistics] r.m.s. of the deviation from the mean",
+    ),
+    ("stat_max", "[statistics] largest deviation from the mean"),
+    (
+        "stat_rms_above",
+        "[statistics] r.m.s. of the part above above_hz",
+    ),
+    (
+        "stat_max_above",
+        "[statistics] largest value of the part above above_hz",
+    ),
 ];
 
 /// One term of an objective: a figure of a column of one scene's run.
@@ -177,6 +190,29 @@ impl SceneStudy {
             let s = self.load(i, &p)?;
             for o in &self.objectives {
                 for t in o.terms.iter().filter(|t| t.scene == i) {
+                    let stats: Option<Vec<String>> = s.spec.statistics.as_ref().map(|c| {
+                        let mut v = c.columns.clone();
+                        // A magnitude is reported as NAME_<unit of NAME_x_<unit>>: any suffix.
+                        v.extend(c.magnitudes.iter().map(|m| format!("{m}_")));
+                        v
+                    });
+                    if t.figure.starts_with("stat_") {
+                        let ok = stats.as_ref().is_some_and(|v| {
+                            v.iter().any(|c| {
+                                *c == t.column
+                                    || (c.ends_with('_') && t.column.starts_with(c.as_str()))
+                            })
+                        });
+                        if !ok {
+                            return Err(Error::Input(format!(
+                                "--objective {}: {} has no [statistics] section reporting `{}`",
+                                o.name,
+                                self.scenes[i].display(),
+                                t.column
+                            )));
+                        }
+                        continue;
+                    }
                     let section: Option<&[String]> = match t.figure.as_str() {
                         f if f.starts_with("frf") => {
                             s.spec.frf.as_ref().map(|c| c.columns.as_slice())
@@ -235,16 +271,44 @@ impl SceneStudy {
             out.push((c.clone(), "peak_dev".into(), f.peak_deviation));
             out.push((c, "settling_s".into(), f.settling_time_s));
         }
+        for (c, f) in scene.statistics(&rec)? {
+            out.push((c.clone(), "stat_rms".into(), f.rms));
+            out.push((c.clone(), "stat_max".into(), f.max));
+            if let (Some(r), Some(m)) = (f.rms_above, f.max_above) {
+                out.push((c.clone(), "stat_rms_above".into(), r));
+                out.push((c, "stat_max_above".into(), m));
+            }
+        }
         Ok(out)
     }
 
     /// Runs one variant: every scene, then the objectives.
     pub fn evaluate(&self, index: usize) -> Variant {
         let params = self.params(index);
+        match self.objectives_at(&params) {
+            Ok(objectives) => Variant {
+                index,
+                params,
+                objectives,
+                status: "ok".into(),
+                pareto: false,
+            },
+            Err(e) => Variant {
+                index,
+                params,
+                objectives: vec![f64::NAN; self.objectives.len()],
+                status: e.to_string().replace([',', '\n'], ";"),
+                pareto: false,
+            },
+        }
+    }
+
+    /// The objectives of the design `params` (one value per --vary): every scene run once.
+    pub fn objectives_at(&self, params: &[f64]) -> Result<Vec<f64>> {
         let run = || -> Result<Vec<f64>> {
             let mut figs = Vec::with_capacity(self.scenes.len());
             for i in 0..self.scenes.len() {
-                figs.push(Self::figures(&self.load(i, &params)?)?);
+                figs.push(Self::figures(&self.load(i, params)?)?);
             }
             self.objectives
                 .iter()
@@ -273,22 +337,7 @@ impl SceneStudy {
                 })
                 .collect()
         };
-        match run() {
-            Ok(objectives) => Variant {
-                index,
-                params,
-                objectives,
-                status: "ok".into(),
-                pareto: false,
-            },
-            Err(e) => Variant {
-                index,
-                params,
-                objectives: vec![f64::NAN; self.objectives.len()],
-                status: e.to_string().replace([',', '\n'], ";"),
-                pareto: false,
-            },
-        }
+        run()
     }
 
     /// Evaluates the variants of shard `shard` of `count` in parallel (`jobs` threads; the

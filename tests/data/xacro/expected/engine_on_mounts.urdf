@@ -8,8 +8,12 @@
      subsystems/data.xacro), hung from a chassis link whose motion a scene prescribes (a
      `body_motion` input: the tractor frame recorded by a ride run). The chassis link's frame
      is the tractor frame's, so the mount points are where they are on the truck.
-     Argument: mount_model:=berg|kv (default berg; kv = the Kelvin-Voigt equivalents,
-     docs/engine.md). -->
+     Arguments: mount_model:=berg|kv (default berg; kv = the Kelvin-Voigt equivalents,
+     docs/engine.md); actuators:=false|true - the adaptronic mounting system of thesis §3.2:
+     two truckdyn:actuator elements (Eq. 10, |F_a| <= act_f_max = 500 N, about 2.7 % of the
+     engine weight) in parallel with the front mount (lateral, chassis y) and the left rear
+     mount (vertical, chassis z); their coefficients act_{front,rear}_{a,b,c,d} (SI) and axes
+     are properties, so studies vary them (set and vary flags). -->
 <robot name="engine_on_mounts" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <link name="chassis"/>
   <link name="powertrain">
