@@ -1004,6 +1004,25 @@ fn compare_statistics_tabulates_the_engine_runs() {
     ] {
         assert!(out.contains(f), "missing `{f}` in\n{out}");
     }
+    // With --out and --plot: the CSV and the two kinds of figures.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cmp");
+    let o = truckdyn(&[
+        "compare",
+        "--statistics",
+        "scenes/engine_idle_berg.toml",
+        "scenes/engine_idle_kv.toml",
+        "--plot",
+        "transmitted_n,transmitted_z_n",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    for f in ["compare.csv", "normalised.png", "timeseries_pair1.png"] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
+    assert!(csv.starts_with("column,pair,a_label,b_label,a_rms,b_rms,delta_rms_pct"));
     let o = truckdyn(&[
         "compare",
         "--statistics",

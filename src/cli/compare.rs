@@ -28,6 +28,15 @@ pub struct CompareArgs {
     /// and maximum of both runs and (A − B)/B × 100 % (and of the part above `above_hz`).
     #[arg(long)]
     pub statistics: bool,
+    /// With --statistics and --out: columns to draw (comma-separated): normalised.png, each
+    /// pair's A/B of the r.m.s. and max of these statistics (thesis Figure 16), and for scene
+    /// runs timeseries_pair<N>.png, A and B over time for those that are recorded columns
+    /// (Figure 15).
+    #[arg(long, value_delimiter = ',', requires = "statistics")]
+    pub plot: Vec<String>,
+    /// Length of the time histories drawn, from the [statistics] window's start, s.
+    #[arg(long, default_value_t = 1.0)]
+    pub plot_s: f64,
 }
 
 /// One run's comfort figures by column.

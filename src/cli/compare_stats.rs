@@ -13,9 +13,11 @@ struct RunStats {
     file: String,
     label: String,
     rows: Vec<(String, Statistic)>,
+    /// Recorded columns to draw: (column, t, values) over the plot window.
+    series: Vec<(String, Vec<f64>, Vec<f64>)>,
 }
 
-fn from_scene(path: &Path) -> Result<RunStats> {
+fn from_scene(path: &Path, plot: &[String], plot_s: f64) -> Result<RunStats> {
     let scene = Scene::load(path)?;
     if scene.spec.statistics.is_none() {
         return Err(Error::Scene {
@@ -25,10 +27,31 @@ fn from_scene(path: &Path) -> Result<RunStats> {
         });
     }
     let rec = scene.run(&mut |_| {})?;
+    let from = scene
+        .spec
+        .statistics
+        .as_ref()
+        .map(|s| s.from_s)
+        .unwrap_or(0.0);
+    let t = rec.column("t_s").unwrap_or_default();
+    let series = plot
+        .iter()
+        .filter_map(|c| {
+            let v = rec.column(c)?;
+            let (tt, vv): (Vec<f64>, Vec<f64>) = t
+                .iter()
+                .zip(&v)
+                .filter(|(t, _)| **t >= from && **t <= from + plot_s)
+                .map(|(t, v)| (*t, *v))
+                .unzip();
+            Some((c.clone(), tt, vv))
+        })
+        .collect();
     Ok(RunStats {
         file: scene.file.clone(),
         label: stem(path),
         rows: scene.statistics(&rec)?,
+        series,
     })
 }
 
@@ -79,13 +102,14 @@ fn from_summary(path: &Path) -> Result<RunStats> {
         file,
         label,
         rows: out,
+        series: Vec::new(),
     })
 }
 
-fn load(path: &Path) -> Result<RunStats> {
+fn load(path: &Path, plot: &[String], plot_s: f64) -> Result<RunStats> {
     match path.extension().and_then(|e| e.to_str()) {
         Some("json") => from_summary(path),
-        Some("toml") => from_scene(path),
+        Some("toml") => from_scene(path, plot, plot_s),
         _ => Err(Error::Input(format!(
             "{}: expected a scene (.toml) or a run's summary.json",
             path.display()
@@ -232,7 +256,7 @@ fn to_csv(cells: &[Cell]) -> String {
     s
 }
 
-fn load_all(paths: &[PathBuf], jobs: usize) -> Result<Vec<RunStats>> {
+fn load_all(paths: &[PathBuf], jobs: usize, plot: &[String], plot_s: f64) -> Result<Vec<RunStats>> {
     use rayon::prelude::*;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))
@@ -242,7 +266,7 @@ fn load_all(paths: &[PathBuf], jobs: usize) -> Result<Vec<RunStats>> {
         paths
             .par_iter()
             .map(|p| {
-                let r = load(p);
+                let r = load(p, plot, plot_s);
                 if let Ok(r) = &r {
                     eprintln!("{}: done", r.file);
                 }
@@ -264,7 +288,13 @@ pub(super) fn run(a: &CompareArgs) -> Result<()> {
             .map(|n| n.get())
             .unwrap_or(1)
     });
-    let runs = load_all(&a.runs, jobs)?;
+    if !(a.plot_s > 0.0 && a.plot_s.is_finite()) {
+        return Err(Error::Input(format!(
+            "--plot-s {}: must be positive",
+            a.plot_s
+        )));
+    }
+    let runs = load_all(&a.runs, jobs, &a.plot, a.plot_s)?;
     let cells = table(&runs)?;
     print!("{}", render(&runs, &cells));
     if let Some(dir) = &a.out {
@@ -273,6 +303,95 @@ pub(super) fn run(a: &CompareArgs) -> Result<()> {
         let json = serde_json::to_string_pretty(&cells).unwrap_or_default();
         super::emit(&json, Some(&dir.join("compare.json")))?;
         eprintln!("wrote {}", dir.join("compare.csv").display());
+        if !a.plot.is_empty() {
+            plots(&runs, &cells, &a.plot, dir)?;
+        }
+    }
+    Ok(())
+}
+
+/// normalised.png (A/B per pair) and timeseries_pair<N>.png (A and B over time).
+fn plots(runs: &[RunStats], cells: &[Cell], cols: &[String], dir: &Path) -> Result<()> {
+    use crate::plot::{Panel, Series};
+    let npairs = runs.len() / 2;
+    let mut panels = Vec::new();
+    for c in cols {
+        let of: Vec<&Cell> = cells.iter().filter(|x| &x.column == c).collect();
+        if of.is_empty() {
+            continue;
+        }
+        let pts = |f: &dyn Fn(&Cell) -> f64, name: &str, hollow: bool| Series {
+            name: name.into(),
+            x: of.iter().map(|x| x.pair as f64).collect(),
+            y: of.iter().map(|x| f(x)).collect(),
+            dashed: hollow,
+        };
+        panels.push(Panel {
+            title: format!("{c}: A / B"),
+            x_label: format!(
+                "pair ({})",
+                runs.chunks(2)
+                    .enumerate()
+                    .map(|(i, p)| format!("{} = {} / {}", i + 1, p[0].label, p[1].label))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            y_label: "A / B".into(),
+            series: vec![Series {
+                name: "1 (equal)".into(),
+                x: vec![0.5, npairs as f64 + 0.5],
+                y: vec![1.0, 1.0],
+                dashed: true,
+            }],
+            points: vec![
+                pts(&|x| x.a_rms / x.b_rms, "r.m.s.", false),
+                pts(&|x| x.a_max / x.b_max, "max", true),
+            ],
+            ..Default::default()
+        });
+    }
+    let mut files = Vec::new();
+    if !panels.is_empty() {
+        let h = 420 * panels.len() as u32;
+        crate::plot::draw(&dir.join("normalised.png"), &panels, 1000, h)?;
+        files.push("normalised.png".to_string());
+    }
+    for (i, p) in runs.chunks(2).enumerate() {
+        let mut panels = Vec::new();
+        for (c, ta, va) in &p[0].series {
+            let Some((_, tb, vb)) = p[1].series.iter().find(|s| &s.0 == c) else {
+                continue;
+            };
+            panels.push(Panel {
+                title: c.clone(),
+                x_label: "time (s)".into(),
+                y_label: c.clone(),
+                series: vec![
+                    Series {
+                        name: p[0].label.clone(),
+                        x: ta.clone(),
+                        y: va.clone(),
+                        dashed: false,
+                    },
+                    Series {
+                        name: p[1].label.clone(),
+                        x: tb.clone(),
+                        y: vb.clone(),
+                        dashed: true,
+                    },
+                ],
+                ..Default::default()
+            });
+        }
+        if !panels.is_empty() {
+            let name = format!("timeseries_pair{}.png", i + 1);
+            let h = 330 * panels.len() as u32;
+            crate::plot::draw(&dir.join(&name), &panels, 1000, h)?;
+            files.push(name);
+        }
+    }
+    if !files.is_empty() {
+        eprintln!("wrote {} in {}", files.join(", "), dir.display());
     }
     Ok(())
 }
@@ -296,11 +415,13 @@ mod tests {
                 file: "a".into(),
                 label: "a".into(),
                 rows: vec![("f_n".into(), st(1.2, 3.0))],
+                series: Vec::new(),
             },
             RunStats {
                 file: "b".into(),
                 label: "b".into(),
                 rows: vec![("f_n".into(), st(1.0, 4.0)), ("g_n".into(), st(1.0, 1.0))],
+                series: Vec::new(),
             },
         ];
         let cells = table(&runs).unwrap();

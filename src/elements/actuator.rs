@@ -11,9 +11,14 @@ use nalgebra::{Unit, Vector3};
 ///
 /// applied as −F_a e on B and F_a e on A (positive a and c resist the motion, as a spring and
 /// a damper would). `truckdyn:actuator`.
+///
+/// Beyond Eq. (10), an optional skyhook term s v_B (before the clamp) uses B's absolute
+/// velocity along e (an accelerometer on the engine, integrated): the force then resists the
+/// engine's motion in space rather than relative to the chassis.
 #[derive(Debug, Clone)]
 pub struct Actuator {
     coeffs: [f64; 4],
+    skyhook: f64,
     f_max: f64,
     axis: Unit<Vector3<f64>>,
     x0: f64,
@@ -26,6 +31,7 @@ impl Actuator {
     pub fn new(coeffs: [f64; 4], f_max: f64, axis: Unit<Vector3<f64>>, x0: f64) -> Self {
         Actuator {
             coeffs,
+            skyhook: 0.0,
             f_max,
             axis,
             x0,
@@ -33,10 +39,21 @@ impl Actuator {
         }
     }
 
-    /// F_a for displacement `x` (m) and velocity `v` (m/s), saturated.
+    /// With the skyhook gain `s` (N s/m) on B's absolute velocity along the axis.
+    pub fn with_skyhook(mut self, s: f64) -> Self {
+        self.skyhook = s;
+        self
+    }
+
+    /// F_a for displacement `x` (m) and velocity `v` (m/s), saturated (no skyhook term).
     pub fn force(&self, x: f64, v: f64) -> f64 {
+        self.force_with(x, v, 0.0)
+    }
+
+    /// F_a with B's absolute velocity `vb` (m/s) along the axis for the skyhook term.
+    pub fn force_with(&self, x: f64, v: f64, vb: f64) -> f64 {
         let [a, b, c, d] = self.coeffs;
-        (a * x + b * x * x + c * v + d * v * v).clamp(-self.f_max, self.f_max)
+        (a * x + b * x * x + c * v + d * v * v + self.skyhook * vb).clamp(-self.f_max, self.f_max)
     }
 }
 
@@ -51,7 +68,7 @@ impl ForceElement for Actuator {
         let x = r.dot(&e) - self.x0;
         // Rate seen in the rotating frame A.
         let v = (b.linvel - a.linvel - a.angvel.cross(&r)).dot(&e);
-        let f = self.force(x, v);
+        let f = self.force_with(x, v, b.linvel.dot(&e));
         self.last = [f, x, v];
         Wrench {
             force: -f * e,

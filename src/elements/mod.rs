@@ -143,12 +143,13 @@ pub fn instantiate(
         ElementKind::LeafSpring(l) => Box::new(LeafSpring::new(l, design.0.inverse() * design.1)),
         ElementKind::Actuator {
             coeffs,
+            skyhook,
             f_max,
             axis,
         } => {
             let e = design.0.rotation * axis.into_inner();
             let x0 = (design.1.translation.vector - design.0.translation.vector).dot(&e);
-            Box::new(Actuator::new(*coeffs, *f_max, *axis, x0))
+            Box::new(Actuator::new(*coeffs, *f_max, *axis, x0).with_skyhook(*skyhook))
         }
         ElementKind::SemiActiveDamper(d) => Box::new(SemiActiveDamper::new(
             d,

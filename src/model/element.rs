@@ -60,6 +60,8 @@ pub enum ElementKind {
     Actuator {
         /// a (N/m), b (N/m²), c (N s/m), d (N s²/m²).
         coeffs: [f64; 4],
+        /// Skyhook gain on B's absolute velocity along the axis, N s/m (0: Eq. 10 alone).
+        skyhook: f64,
         /// Force limit, N.
         f_max: f64,
         /// Unit axis in frame A.

@@ -762,7 +762,11 @@ fn element(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
         }
         "leaf_spring" => ElementKind::LeafSpring(leaf_spring(src, n)?),
         "actuator" => {
-            only_attrs(src, n, &["name", "a", "b", "c", "d", "f_max", "axis"])?;
+            only_attrs(
+                src,
+                n,
+                &["name", "a", "b", "c", "d", "skyhook", "f_max", "axis"],
+            )?;
             let mut coeffs = [0.0; 4];
             for (k, a) in ["a", "b", "c", "d"].iter().enumerate() {
                 coeffs[k] = opt_num(src, n, a)?.unwrap_or(0.0);
@@ -784,6 +788,7 @@ fn element(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
             }
             ElementKind::Actuator {
                 coeffs,
+                skyhook: opt_num(src, n, "skyhook")?.unwrap_or(0.0),
                 f_max,
                 axis: nalgebra::Unit::new_normalize(v),
             }

@@ -12,8 +12,10 @@
      docs/engine.md); actuators:=false|true - the adaptronic mounting system of thesis §3.2:
      two truckdyn:actuator elements (Eq. 10, |F_a| <= act_f_max = 500 N, about 2.7 % of the
      engine weight) in parallel with the front mount (lateral, chassis y) and the left rear
-     mount (vertical, chassis z); their coefficients act_{front,rear}_{a,b,c,d} (SI) and axes
-     are properties, so studies vary them (set and vary flags). -->
+     mount (vertical, chassis z); their coefficients act_{front,rear}_{a,b,c,d} (SI), an optional
+     skyhook gain act_{front,rear}_skyhook on the engine's absolute velocity (N s/m, beyond the
+     thesis), the axes and the rear actuator's side act_rear_y are properties, so studies vary
+     them (set and vary flags). -->
 <robot name="engine_on_mounts" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <link name="chassis"/>
   <link name="powertrain">
