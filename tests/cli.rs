@@ -1036,3 +1036,44 @@ fn compare_statistics_tabulates_the_engine_runs() {
         text(&o.stderr)
     );
 }
+
+#[test]
+fn engine_inputs_and_actuators_reject_bad_data_with_exit_code_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = common::repo("urdf/engine_on_mounts.urdf.xacro");
+    let csv = dir.path().join("motion.csv");
+    std::fs::write(&csv, "t_s,frame_x_m\n0,0\n0.1,0\n").unwrap();
+    let scene = dir.path().join("s.toml");
+    std::fs::write(
+        &scene,
+        format!(
+            "model = \"{}\"\n[run]\nduration_s = 0.1\n[[inputs]]\ntype = \"body_motion\"\nfile = \"motion.csv\"\nprefix = \"frame\"\n",
+            model.display()
+        ),
+    )
+    .unwrap();
+    let o = truckdyn(&["run", scene.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(
+        err.contains("motion.csv") && err.contains("frame_y_m"),
+        "{err}"
+    );
+    // An actuator without a force limit.
+    let urdf = dir.path().join("a.urdf");
+    std::fs::write(
+        &urdf,
+        r#"<robot name="a" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="g"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="j" type="floating"><parent link="g"/><child link="b"/></joint>
+  <truckdyn:actuator name="act" a="1e5" axis="0 0 1">
+    <truckdyn:body_a link="g"/><truckdyn:body_b link="b"/>
+  </truckdyn:actuator>
+</robot>"#,
+    )
+    .unwrap();
+    let o = truckdyn(&["model", "check", urdf.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = text(&o.stderr);
+    assert!(err.contains("act") && err.contains("f_max"), "{err}");
+}
