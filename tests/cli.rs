@@ -996,6 +996,7 @@ fn compare_statistics_tabulates_the_engine_runs() {
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let out = text(&o.stdout);
+    let scene_table = out.clone();
     for f in [
         "Δrms %",
         "transmitted_n",
@@ -1023,6 +1024,34 @@ fn compare_statistics_tabulates_the_engine_runs() {
     }
     let csv = std::fs::read_to_string(out.join("compare.csv")).unwrap();
     assert!(csv.starts_with("column,pair,a_label,b_label,a_rms,b_rms,delta_rms_pct"));
+    // The same figures from two earlier runs' summary.json files.
+    let mut sums = Vec::new();
+    for m in ["berg", "kv"] {
+        let d = dir.path().join(m);
+        let o = truckdyn(&[
+            "run",
+            &format!("scenes/engine_idle_{m}.toml"),
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        sums.push(d.join("summary.json").display().to_string());
+    }
+    let o = truckdyn(&["compare", "--statistics", &sums[0], &sums[1]]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let from_files = text(&o.stdout);
+    let line = |t: &str| {
+        t.lines()
+            .find(|l| l.starts_with("transmitted_n "))
+            .map(str::to_string)
+            .unwrap_or_default()
+    };
+    assert!(!line(&from_files).is_empty(), "{from_files}");
+    assert_eq!(
+        line(&from_files),
+        line(&scene_table),
+        "summary.json and scene runs agree"
+    );
     let o = truckdyn(&[
         "compare",
         "--statistics",

@@ -77,16 +77,46 @@ fn from_scene(path: &Path) -> Result<RunFigures> {
     })
 }
 
-/// Reads the comfort figures from a `truckdyn run` summary.json.
-fn from_summary(path: &Path) -> Result<RunFigures> {
+/// A `truckdyn run` summary.json (at most 64 MiB).
+pub(super) fn read_summary(path: &Path) -> Result<serde_json::Value> {
     let file = path.display().to_string();
     let bad = |msg: String| Error::Input(format!("{file}: {msg}"));
     if std::fs::metadata(path).is_ok_and(|m| m.len() > 64 << 20) {
         return Err(bad("larger than 64 MiB: not a run summary".into()));
     }
     let text = crate::error::read_file(path)?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))
+}
+
+/// A run's label from its summary's folder name (else the file's stem).
+pub(super) fn folder_label(path: &Path) -> String {
+    path.parent()
+        .map(stem)
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| stem(path))
+}
+
+/// Scene (.toml, run here) or summary (.json) by the file's extension.
+pub(super) fn by_extension<T>(
+    path: &Path,
+    summary: impl FnOnce(&Path) -> Result<T>,
+    scene: impl FnOnce(&Path) -> Result<T>,
+) -> Result<T> {
+    match path.extension().and_then(|e| e.to_str()) {
+        Some("json") => summary(path),
+        Some("toml") => scene(path),
+        _ => Err(Error::Input(format!(
+            "{}: expected a scene (.toml) or a run's summary.json",
+            path.display()
+        ))),
+    }
+}
+
+/// Reads the comfort figures from a `truckdyn run` summary.json.
+fn from_summary(path: &Path) -> Result<RunFigures> {
+    let file = path.display().to_string();
+    let bad = |msg: String| Error::Input(format!("{file}: {msg}"));
+    let v = read_summary(path)?;
     let rows = v
         .get("comfort")
         .and_then(|c| c.as_array())
@@ -112,12 +142,7 @@ fn from_summary(path: &Path) -> Result<RunFigures> {
         .get("label")
         .and_then(|l| l.as_str())
         .map(str::to_string)
-        .unwrap_or_else(|| {
-            path.parent()
-                .map(stem)
-                .filter(|s| !s.is_empty())
-                .unwrap_or_else(|| stem(path))
-        });
+        .unwrap_or_else(|| folder_label(path));
     Ok(RunFigures {
         file,
         label,
@@ -126,14 +151,7 @@ fn from_summary(path: &Path) -> Result<RunFigures> {
 }
 
 fn load(path: &Path) -> Result<RunFigures> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some("json") => from_summary(path),
-        Some("toml") => from_scene(path),
-        _ => Err(Error::Input(format!(
-            "{}: expected a scene (.toml) or a run's summary.json",
-            path.display()
-        ))),
-    }
+    by_extension(path, from_summary, from_scene)
 }
 
 /// One pair's result for one column.

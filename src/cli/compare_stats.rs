@@ -1,7 +1,7 @@
 //! `truckdyn compare --statistics A1 B1 [A2 B2 ...]`: the `[statistics]` figures of pairs of
 //! runs side by side with A's difference from B in % of B.
 
-use super::compare::{stem, CompareArgs};
+use super::compare::{by_extension, folder_label, read_summary, stem, CompareArgs};
 use crate::error::{Error, Result};
 use crate::scene::statistics::Statistic;
 use crate::scene::Scene;
@@ -58,12 +58,7 @@ fn from_scene(path: &Path, plot: &[String], plot_s: f64) -> Result<RunStats> {
 fn from_summary(path: &Path) -> Result<RunStats> {
     let file = path.display().to_string();
     let bad = |msg: String| Error::Input(format!("{file}: {msg}"));
-    if std::fs::metadata(path).is_ok_and(|m| m.len() > 64 << 20) {
-        return Err(bad("larger than 64 MiB: not a run summary".into()));
-    }
-    let text = crate::error::read_file(path)?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    let v = read_summary(path)?;
     let rows = v
         .get("statistics")
         .and_then(|c| c.as_array())
@@ -93,11 +88,7 @@ fn from_summary(path: &Path) -> Result<RunStats> {
             }
         }
     }
-    let label = path
-        .parent()
-        .map(stem)
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| stem(path));
+    let label = folder_label(path);
     Ok(RunStats {
         file,
         label,
@@ -107,14 +98,7 @@ fn from_summary(path: &Path) -> Result<RunStats> {
 }
 
 fn load(path: &Path, plot: &[String], plot_s: f64) -> Result<RunStats> {
-    match path.extension().and_then(|e| e.to_str()) {
-        Some("json") => from_summary(path),
-        Some("toml") => from_scene(path, plot, plot_s),
-        _ => Err(Error::Input(format!(
-            "{}: expected a scene (.toml) or a run's summary.json",
-            path.display()
-        ))),
-    }
+    by_extension(path, from_summary, |p| from_scene(p, plot, plot_s))
 }
 
 /// A's difference from B in % of B.

@@ -140,6 +140,29 @@ pub struct Variant {
     pub pareto: bool,
 }
 
+impl Variant {
+    /// The variant of an evaluation: its objectives, or NaNs and the reason (commas and line
+    /// breaks replaced, so that it stays one CSV field) when it failed.
+    pub fn from_result(index: usize, params: Vec<f64>, n: usize, r: Result<Vec<f64>>) -> Variant {
+        match r {
+            Ok(objectives) => Variant {
+                index,
+                params,
+                objectives,
+                status: "ok".into(),
+                pareto: false,
+            },
+            Err(e) => Variant {
+                index,
+                params,
+                objectives: vec![f64::NAN; n],
+                status: e.to_string().replace([',', '\n'], ";"),
+                pareto: false,
+            },
+        }
+    }
+}
+
 /// Study settings.
 #[derive(Debug, Clone)]
 pub struct Study {
@@ -221,22 +244,8 @@ impl Study {
                 .map(|o| objective(o, &m, &axle, &mut cache))
                 .collect()
         };
-        match run() {
-            Ok(objectives) => Variant {
-                index,
-                params,
-                objectives,
-                status: "ok".into(),
-                pareto: false,
-            },
-            Err(e) => Variant {
-                index,
-                params,
-                objectives: vec![f64::NAN; self.objectives.len()],
-                status: e.to_string().replace([',', '\n'], ";"),
-                pareto: false,
-            },
-        }
+        let r = run();
+        Variant::from_result(index, params, self.objectives.len(), r)
     }
 
     /// Evaluates the variants of shard `shard` of `count` (all when `count` = 1), in parallel,

@@ -285,22 +285,8 @@ impl SceneStudy {
     /// Runs one variant: every scene, then the objectives.
     pub fn evaluate(&self, index: usize) -> Variant {
         let params = self.params(index);
-        match self.objectives_at(&params) {
-            Ok(objectives) => Variant {
-                index,
-                params,
-                objectives,
-                status: "ok".into(),
-                pareto: false,
-            },
-            Err(e) => Variant {
-                index,
-                params,
-                objectives: vec![f64::NAN; self.objectives.len()],
-                status: e.to_string().replace([',', '\n'], ";"),
-                pareto: false,
-            },
-        }
+        let r = self.objectives_at(&params);
+        Variant::from_result(index, params, self.objectives.len(), r)
     }
 
     /// The objectives of the design `params` (one value per --vary): every scene run once.
