@@ -343,3 +343,59 @@ fn attitude_probe_reads_cardan_angles() {
         assert!((last(c) - want).abs() < 1e-12, "{c}: {}", last(c));
     }
 }
+
+/// The half truck of src/control is derived from this model (control::plants::derive): its
+/// lumped statics give the axle loads the multibody truck (rigid front axle) carries at rest —
+/// two independent routes, the lumped stiffness matrix and the Rapier world's tyre forces.
+#[test]
+fn the_derived_half_truck_carries_the_multibody_axle_loads() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = truck_scene(
+        dir.path(),
+        "front_suspension = \"rigid\"",
+        &format!("[run]\nduration_s = 3.0\n{SOLVER}"),
+    );
+    let scene = Scene::load(&p).unwrap();
+    let (mut sim, _) = scene.build().unwrap();
+    let groups: Vec<Vec<usize>> = ["tyre_front", "tyres_drive", "tyre_trailer"]
+        .iter()
+        .map(|prefix| {
+            sim.model
+                .elements
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| {
+                    matches!(e.kind, ElementKind::Tyre(_)) && e.name.starts_with(prefix)
+                })
+                .map(|(i, _)| i)
+                .collect()
+        })
+        .collect();
+    let mut sums = [0.0; 3];
+    let mut n = 0;
+    for step in 0..3000 {
+        sim.step().unwrap();
+        if step >= 2000 {
+            for (g, s) in groups.iter().zip(sums.iter_mut()) {
+                *s += g.iter().map(|&e| sim.element_outputs(e)[2]).sum::<f64>();
+            }
+            n += 1;
+        }
+    }
+    let lumped = truckdyn::control::plants::HalfTruck::from_vehicle(&scene.model)
+        .unwrap()
+        .static_axle_loads()
+        .unwrap();
+    for i in 0..3 {
+        let multibody = sums[i] / n as f64;
+        println!(
+            "axle {i}: lumped {:.1} N, multibody {multibody:.1} N",
+            lumped[i]
+        );
+        assert!(
+            (lumped[i] / multibody - 1.0).abs() < 0.002,
+            "axle {i}: lumped {} vs multibody {multibody}",
+            lumped[i]
+        );
+    }
+}

@@ -87,47 +87,70 @@ pub struct HalfTruck {
     pub kt_trailer: f64,
 }
 
-impl Default for HalfTruck {
-    /// A 40-t 4x2 tractor with a tridem semitrailer; the front corner is the quarter truck's
-    /// (300 kN/m spring, 1 MN/m tyre per side). Axle loads at rest: front 7.1 t, drive 11.7 t,
-    /// semitrailer 21.4 t (40.3 t).
-    fn default() -> Self {
-        HalfTruck {
-            m_tractor: 5200.0,
-            i_tractor: 18_000.0,
-            x_front: 1.3,
-            x_drive: -2.5,
-            x_fifth: -2.0,
-            m_cab: 1400.0,
-            i_cab: 1800.0,
-            x_cab: 1.7,
-            x_cab_mounts: (2.4, 0.8),
-            k_cab: (7.0e4, 8.0e4),
-            c_cab: (5.0e3, 5.0e3),
-            x_seat: 1.8,
-            m_seat: 110.0,
-            seat: (9.0e3, 600.0),
-            m_front_axle: 700.0,
-            k_front: 3.0e5,
-            kt_front: 1.0e6,
-            m_drive_axle: 1200.0,
-            drive: (7.0e5, 4.0e4),
-            kt_drive: 3.6e6,
-            m_fifth: 250.0,
-            fifth_mounts: (6.0e6, 3.0e4),
-            coupling: (2.0e7, 5.0e4),
-            m_trailer: 29_000.0,
-            i_trailer: 450_000.0,
-            x_kingpin: 7.2,
-            x_trailer_axle: -3.8,
-            m_trailer_axle: 2400.0,
-            trailer_susp: (1.8e6, 8.0e4),
-            kt_trailer: 5.4e6,
-        }
-    }
-}
+/// The shipped tractor-semitrailer, relative to the working directory (the repository root).
+pub const VEHICLE: &str = "urdf/tractor_semitrailer.urdf.xacro";
 
 impl HalfTruck {
+    /// The half truck of the shipped tractor-semitrailer with its rigid front axle
+    /// ([`VEHICLE`], found from the working directory or, failing that, from this crate's
+    /// source folder): [`HalfTruck::from_vehicle`].
+    pub fn shipped() -> Result<HalfTruck> {
+        let here = std::path::Path::new(VEHICLE);
+        let path = if here.is_file() {
+            here.to_path_buf()
+        } else {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(VEHICLE)
+        };
+        if !path.is_file() {
+            return Err(crate::error::Error::Input(format!(
+                "the half truck is derived from {VEHICLE}: run from the repository root"
+            )));
+        }
+        Self::from_file(&path)
+    }
+
+    /// The half truck of a tractor-semitrailer model file, loaded with
+    /// `front_suspension:=rigid` ([`HalfTruck::from_vehicle`]).
+    pub fn from_file(path: &std::path::Path) -> Result<HalfTruck> {
+        let model = crate::model::load(
+            path,
+            &crate::model::LoadOptions {
+                args: vec![crate::model::Arg {
+                    name: "front_suspension".into(),
+                    value: "rigid".into(),
+                }],
+                ..Default::default()
+            },
+        )?;
+        Self::from_vehicle(&model)
+    }
+
+    /// The static tyre loads of the front axle, the drive axle and the semitrailer group (N):
+    /// gravity on every bounce coordinate, solved on the lumped stiffness matrix.
+    pub fn static_axle_loads(&self) -> Result<[f64; 3]> {
+        use nalgebra::DVector;
+        let l = self.lumped();
+        let (k, _) = l.matrices(false);
+        let mut f = DVector::zeros(l.coords.len());
+        for (i, (name, m)) in l.coords.iter().enumerate() {
+            if name.ends_with("_z_m") {
+                f[i] = -m * 9.81;
+            }
+        }
+        let q = k.lu().solve(&f).ok_or_else(|| {
+            crate::error::Error::Computation("half truck: singular stiffness matrix".into())
+        })?;
+        let forces = l.spring_forces(&q, &DVector::zeros(3));
+        let load = |name: &str| {
+            l.connections
+                .iter()
+                .position(|c| c.name == name)
+                .map(|i| -forces[i])
+                .unwrap_or(f64::NAN)
+        };
+        Ok([load("tyre_front"), load("tyre_drive"), load("tyre_trailer")])
+    }
+
     /// Distances behind the front axle of the drive axle and the semitrailer axle group, m.
     pub fn axle_offsets(&self) -> (f64, f64) {
         let drive = self.x_front - self.x_drive;
@@ -311,7 +334,7 @@ mod tests {
         // Gravity on the assembled stiffness matrix against hand statics: the semitrailer on the
         // kingpin and its axle group, the tractor on its two axles carrying cab, seat,
         // fifth wheel and kingpin load.
-        let h = HalfTruck::default();
+        let h = HalfTruck::shipped().unwrap();
         let l = h.lumped();
         let (k, _) = l.matrices(false);
         let g = 9.81;
@@ -351,20 +374,24 @@ mod tests {
         ] {
             assert!((got / want - 1.0).abs() < 1e-9, "{got} vs {want}");
         }
-        // The documented axle loads (t).
+        // The data sheet's axle loads (t, docs/vehicle.md).
         assert!((front / g / 1000.0 - 7.1).abs() < 0.05, "{}", front / g);
-        assert!((drive / g / 1000.0 - 11.7).abs() < 0.05, "{}", drive / g);
+        assert!((drive / g / 1000.0 - 11.5).abs() < 0.05, "{}", drive / g);
         assert!((trailer_axle / g / 1000.0 - 21.4).abs() < 0.05);
+        let sa = h.static_axle_loads().unwrap();
+        assert!((sa[1] / drive - 1.0).abs() < 1e-9);
     }
 
     #[test]
     fn half_truck_has_22_states_and_its_offsets_are_the_wheelbases() {
-        let h = HalfTruck::default();
+        let h = HalfTruck::shipped().unwrap();
         let m = h.model().unwrap();
         assert_eq!(m.ss.a.nrows(), 22);
         assert_eq!(m.road.len(), 3);
-        assert!((m.road[1].offset_m - 3.8).abs() < 1e-12);
-        assert!((m.road[2].offset_m - (3.3 + 11.0)).abs() < 1e-12);
+        // The wheelbase, and the kingpin 0.65 m ahead of the drive axle plus 7.60 m from the
+        // kingpin to the tridem's centre (subsystems/data.xacro).
+        assert!((m.road[1].offset_m - 3.70).abs() < 1e-12);
+        assert!((m.road[2].offset_m - (3.05 + 7.60)).abs() < 1e-12);
         // Stable with the passive front dampers: all eigenvalues in the left half plane.
         let ss = m.with_passive(15e3);
         let ev = ss.a.complex_eigenvalues();

@@ -8,6 +8,7 @@
 //! u is the vector of controllable damper forces (N, per physical damper, positive as a passive
 //! damper's c·v), w the vector of road vertical velocities under the axles (m/s).
 
+pub mod derive;
 pub mod half;
 pub mod linearized;
 pub mod lumped;
@@ -167,7 +168,7 @@ impl RideModel {
                 c_s: 0.0,
                 ..Default::default()
             }),
-            "half" => HalfTruck::default().model(),
+            "half" => HalfTruck::shipped()?.model(),
             "roll" | "roll-rigid" => RollPlane::default().model(RollVariant::RigidAxle),
             "roll-ifs" => RollPlane::default().model(RollVariant::Ifs),
             o => Err(Error::Input(format!(
