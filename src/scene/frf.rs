@@ -177,15 +177,7 @@ impl Scene {
         let mut responses = Vec::new();
         for (i, col) in c.columns.iter().enumerate() {
             let key = format!("frf.columns[{i}]");
-            let y = rec.column(col).ok_or_else(|| {
-                self.err(
-                    &key,
-                    format!(
-                        "no column `{col}` (the probes give: {})",
-                        rec.columns.join(", ")
-                    ),
-                )
-            })?;
+            let y = self.column_of(rec, &key, col)?;
             let h = welch
                 .frequency_response(&x, &y[first..], fs)
                 .map_err(|e| self.err(&key, e.to_string()))?;

@@ -171,15 +171,7 @@ impl Scene {
         let mut out = Vec::new();
         for (i, col) in c.columns.iter().enumerate() {
             let key = format!("transient.columns[{i}]");
-            let x = rec.column(col).ok_or_else(|| {
-                self.err(
-                    &key,
-                    format!(
-                        "no column `{col}` (the probes give: {})",
-                        rec.columns.join(", ")
-                    ),
-                )
-            })?;
+            let x = self.column_of(rec, &key, col)?;
             let f = crate::analysis::transient::figures(
                 col,
                 &t,
@@ -223,12 +215,7 @@ impl Scene {
             let axis = axis_of(col).ok_or_else(|| {
                 bad(format!("`{col}` is not an acceleration column (NAME_x_m_s2, NAME_y_m_s2 or NAME_z_m_s2)"))
             })?;
-            let data = rec.column(col).ok_or_else(|| {
-                bad(format!(
-                    "no column `{col}` (the probes give: {})",
-                    rec.columns.join(", ")
-                ))
-            })?;
+            let data = self.column_of(rec, &key, col)?;
             let f = figures(
                 &ComfortSignal {
                     name: col.clone(),
