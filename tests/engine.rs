@@ -31,6 +31,7 @@ fn probe(name: &str, kind: &str, link: &str) -> ProbeSection {
         elements: None,
         closure: None,
         axes: None,
+        frame: None,
         relative_to: None,
     }
 }

@@ -367,6 +367,9 @@ impl Scene {
                     };
                     ProbeKind::Attitude { link, relative_to }
                 }
+                "angular_velocity" => ProbeKind::AngularVelocity {
+                    link: self.link(&key, &need(&p.link, "link")?)?,
+                },
                 "position" | "velocity" | "acceleration" | "pose" => {
                     let link = self.link(&key, &need(&p.link, "link")?)?;
                     match p.kind.as_str() {
@@ -449,14 +452,40 @@ impl Scene {
                     return Err(self.err(
                         format!("{key}.type"),
                         format!(
-                        "unknown probe type \"{other}\" (position, velocity, acceleration, pose, attitude, \
+                        "unknown probe type \"{other}\" (position, velocity, acceleration, angular_velocity, pose, attitude, \
                              joint, element, closure_gap, closure_reaction, joint_reaction, joint_gap, \
                              transmitted_force)"
                     ),
                     ))
                 }
             };
+            let vector = matches!(
+                kind,
+                ProbeKind::Velocity { .. }
+                    | ProbeKind::Acceleration { .. }
+                    | ProbeKind::AngularVelocity { .. }
+            );
+            let in_link_axes = match p.frame.as_deref() {
+                None | Some("world") => false,
+                Some("link") if vector => true,
+                Some("link") => {
+                    return Err(self.err(
+                        format!("{key}.frame"),
+                        format!(
+                            "\"link\" applies to velocity, acceleration and angular_velocity probes, not \"{}\"",
+                            p.kind
+                        ),
+                    ))
+                }
+                Some(o) => {
+                    return Err(self.err(
+                        format!("{key}.frame"),
+                        format!("\"{o}\" is not world or link"),
+                    ))
+                }
+            };
             let mut probe = Probe::new(&p.name, kind);
+            probe.in_link_axes = in_link_axes;
             if let Some(a) = &p.axes {
                 probe = probe
                     .with_axes(a)

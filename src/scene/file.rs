@@ -364,6 +364,9 @@ pub struct ProbeSection {
     pub closure: Option<String>,
     /// Axes of vector probes, e.g. "z" (default "xyz").
     pub axes: Option<String>,
+    /// Velocity, acceleration and angular-velocity probes: `world` (default) or `link` (the
+    /// vector in the link's axes, e.g. a lateral acceleration in vehicle axes).
+    pub frame: Option<String>,
     /// Attitude probes: the angles relative to this link's frame (default: the world).
     pub relative_to: Option<String>,
 }

@@ -112,9 +112,12 @@ impl Scene {
             let cols = p.columns(&sim);
             use crate::sim::probes::ProbeKind as K;
             match &p.kind {
+                // In the link's axes: no linear output yet (the match's last arm).
                 K::Position { link, point }
                 | K::Velocity { link, point }
-                | K::Acceleration { link, point } => {
+                | K::Acceleration { link, point }
+                    if !p.in_link_axes =>
+                {
                     for (c, &ax) in cols.iter().zip(&p.axes) {
                         let o = match p.kind {
                             K::Position { .. } => LinearOutput::Position(*link, *point, ax),
@@ -132,7 +135,7 @@ impl Scene {
                         outs.push((c.clone(), LinearOutput::Element(*element, k)));
                     }
                 }
-                _ => {} // gaps, reactions and poses have no linear output
+                _ => {} // gaps, reactions, poses, angular velocities and link-axes vectors have no linear output
             }
         }
         if !outputs.is_empty() {

@@ -29,6 +29,12 @@ pub enum ProbeKind {
         /// Point in the link frame.
         point: Point3<f64>,
     },
+    /// Angular velocity of a link, rad/s (world axes, or the link's with
+    /// [`Probe::in_link_axes`]).
+    AngularVelocity {
+        /// Link index.
+        link: usize,
+    },
     /// Joint coordinate(s), rad or m.
     Joint {
         /// Joint index.
@@ -102,7 +108,10 @@ pub struct Probe {
     pub kind: ProbeKind,
     /// For vector quantities, which of x, y, z to report (default all).
     pub axes: Vec<usize>,
-    prev_vel: Option<Vector3<f64>>,
+    /// Velocity, acceleration and angular-velocity probes: the vector in the link's axes (at
+    /// the row's time) instead of the world's.
+    pub in_link_axes: bool,
+    prev_vel: Option<(Vector3<f64>, nalgebra::UnitQuaternion<f64>)>,
     base: Option<Vector3<f64>>,
 }
 
@@ -113,6 +122,7 @@ impl Probe {
             name: name.into(),
             kind,
             axes: vec![0, 1, 2],
+            in_link_axes: false,
             prev_vel: None,
             base: None,
         }
@@ -153,6 +163,7 @@ impl Probe {
             ProbeKind::Position { .. } => vec_cols("m"),
             ProbeKind::Velocity { .. } => vec_cols("m_s"),
             ProbeKind::Acceleration { .. } => vec_cols("m_s2"),
+            ProbeKind::AngularVelocity { .. } => vec_cols("rad_s"),
             ProbeKind::Joint { joint } => {
                 let j = &sim.model.joints[*joint];
                 let unit = |i: usize| match j.kind {
@@ -228,14 +239,40 @@ impl Probe {
         };
         match &self.kind {
             ProbeKind::Position { link, point } => pick(sim.point_state(*link, point).0, out),
-            ProbeKind::Velocity { link, point } => pick(sim.point_state(*link, point).1, out),
+            ProbeKind::Velocity { link, point } => {
+                let v = sim.point_state(*link, point).1;
+                let r = sim.link_pose(*link).rotation;
+                pick(
+                    if self.in_link_axes {
+                        r.inverse() * v
+                    } else {
+                        v
+                    },
+                    out,
+                )
+            }
+            ProbeKind::AngularVelocity { link } => {
+                let w = sim.link_angvel(*link);
+                let r = sim.link_pose(*link).rotation;
+                pick(
+                    if self.in_link_axes {
+                        r.inverse() * w
+                    } else {
+                        w
+                    },
+                    out,
+                )
+            }
             ProbeKind::Acceleration { link, point } => {
                 let v = sim.point_state(*link, point).1;
+                let r = sim.link_pose(*link).rotation;
                 let a = match self.prev_vel {
-                    Some(p) => (v - p) / sim.settings.dt,
+                    // In the link's axes at the time of the earlier velocity (the row's).
+                    Some((p, rp)) if self.in_link_axes => rp.inverse() * (v - p) / sim.settings.dt,
+                    Some((p, _)) => (v - p) / sim.settings.dt,
                     None => Vector3::zeros(),
                 };
-                self.prev_vel = Some(v);
+                self.prev_vel = Some((v, r));
                 pick(a, out)
             }
             ProbeKind::Joint { joint } => out.extend(sim.joint_coordinates(*joint)),
