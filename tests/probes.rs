@@ -39,20 +39,20 @@ fn a_spinning_disc_reports_its_rates_in_link_and_world_axes() {
     let (w, r) = (2.0, 0.5);
     let n = rec.rows.len();
     let t = col("t_s");
+    let (wl, ww) = (col("w_link_z_rad_s"), col("w_world_z_rad_s"));
+    let (vlx, vly) = (col("v_link_x_m_s"), col("v_link_y_m_s"));
+    let (vwx, vwy) = (col("v_world_x_m_s"), col("v_world_y_m_s"));
+    let alx = col("a_link_x_m_s2");
     let mut worst = [0.0f64; 4];
-    for k in 1..n - 1 {
-        worst[0] = worst[0]
-            .max((col("w_link_z_rad_s")[k] - w).abs())
-            .max((col("w_world_z_rad_s")[k] - w).abs());
-        worst[1] = worst[1]
-            .max((col("v_link_x_m_s")[k]).abs())
-            .max((col("v_link_y_m_s")[k] - w * r).abs());
+    for (k, &tk) in t.iter().enumerate().take(n - 1).skip(1) {
+        worst[0] = worst[0].max((wl[k] - w).abs()).max((ww[k] - w).abs());
+        worst[1] = worst[1].max(vlx[k].abs()).max((vly[k] - w * r).abs());
         // The world velocity turns with the disc: its angle is ω t.
-        let th = w * t[k];
+        let th = w * tk;
         worst[2] = worst[2]
-            .max((col("v_world_x_m_s")[k] + w * r * th.sin()).abs())
-            .max((col("v_world_y_m_s")[k] - w * r * th.cos()).abs());
-        worst[3] = worst[3].max((col("a_link_x_m_s2")[k] + w * w * r).abs());
+            .max((vwx[k] + w * r * th.sin()).abs())
+            .max((vwy[k] - w * r * th.cos()).abs());
+        worst[3] = worst[3].max((alx[k] + w * w * r).abs());
     }
     // Constant rate and link-axes velocity: rounding only; the world velocity follows ω t to
     // the integrator's phase error over 1 s; the forward-difference acceleration to O((ω dt)²).
