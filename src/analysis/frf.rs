@@ -11,7 +11,6 @@
 use super::psd::Welch;
 use crate::error::{Error, Result};
 use nalgebra::Complex;
-use realfft::RealFftPlanner;
 
 /// An H1 estimate: `gain[k]` (complex, output per input unit) and `coherence[k]` at `freq[k]`.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,46 +46,17 @@ impl Welch {
                 y.len()
             )));
         }
-        if n < 8 || x.len() < n {
-            return Err(Error::Input(format!(
-                "segment of {n} samples: need at least 8 and at most the record ({} samples)",
-                x.len()
-            )));
-        }
-        if !(0.0..1.0).contains(&self.overlap) {
-            return Err(Error::Input(format!(
-                "overlap {} must be in [0, 1)",
-                self.overlap
-            )));
-        }
-        let step = ((n as f64) * (1.0 - self.overlap)).round().max(1.0) as usize;
-        let w = self.window.coefficients(n);
-        let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
-        let (mut bx, mut by) = (fft.make_input_vec(), fft.make_input_vec());
-        let (mut sx, mut sy) = (fft.make_output_vec(), fft.make_output_vec());
         let bins = n / 2 + 1;
         let (mut gxx, mut gyy) = (vec![0.0; bins], vec![0.0; bins]);
         let mut gyx = vec![Complex::new(0.0, 0.0); bins];
-        let mut start = 0;
-        while start + n <= x.len() {
-            for (buf, sig) in [(&mut bx, x), (&mut by, y)] {
-                let seg = &sig[start..start + n];
-                let mean = seg.iter().sum::<f64>() / n as f64;
-                for i in 0..n {
-                    buf[i] = (seg[i] - mean) * w[i];
-                }
-            }
-            fft.process(&mut bx, &mut sx)
-                .map_err(|e| Error::Computation(e.to_string()))?;
-            fft.process(&mut by, &mut sy)
-                .map_err(|e| Error::Computation(e.to_string()))?;
+        self.segments(&[x, y], |s| {
+            let (sx, sy) = (&s[0], &s[1]);
             for k in 0..bins {
                 gxx[k] += sx[k].norm_sqr();
                 gyy[k] += sy[k].norm_sqr();
                 gyx[k] += sy[k] * sx[k].conj();
             }
-            start += step;
-        }
+        })?;
         let top = gxx.iter().cloned().fold(0.0, f64::max);
         let mut response = Vec::with_capacity(bins);
         let mut coherence = Vec::with_capacity(bins);

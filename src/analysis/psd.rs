@@ -74,18 +74,31 @@ impl Welch {
         }
     }
 
-    /// Estimates the PSD of `x` sampled at rate `fs` (mean removed per segment).
-    pub fn estimate(&self, x: &[f64], fs: f64) -> Result<Spectrum> {
+    /// Runs over the segments of the equally long `signals`: each segment mean-removed,
+    /// windowed and transformed; `f` gets the spectra of every signal (bins 0..=n/2). Returns
+    /// the number of segments and the window's sum of squares. Checks the segment length
+    /// (≥ 8, ≤ the record) and the overlap.
+    pub(crate) fn segments(
+        &self,
+        signals: &[&[f64]],
+        mut f: impl FnMut(&[Vec<realfft::num_complex::Complex<f64>>]),
+    ) -> Result<(usize, f64)> {
         let n = self.segment;
+        let len = signals.first().map(|s| s.len()).unwrap_or(0);
+        if let Some(s) = signals.iter().find(|s| s.len() != len) {
+            return Err(Error::Input(format!(
+                "signals differ in length ({len} and {} samples)",
+                s.len()
+            )));
+        }
         if n < 8 {
             return Err(Error::Input(format!(
                 "segment of {n} samples is too short (at least 8)"
             )));
         }
-        if x.len() < n {
+        if len < n {
             return Err(Error::Input(format!(
-                "signal of {} samples is shorter than one segment ({n})",
-                x.len()
+                "signal of {len} samples is shorter than one segment ({n})"
             )));
         }
         if !(0.0..1.0).contains(&self.overlap) {
@@ -99,24 +112,35 @@ impl Welch {
         let wss: f64 = w.iter().map(|v| v * v).sum();
         let fft = RealFftPlanner::<f64>::new().plan_fft_forward(n);
         let mut buf = fft.make_input_vec();
-        let mut spec = fft.make_output_vec();
-        let mut acc = vec![0.0; n / 2 + 1];
+        let mut spectra: Vec<_> = signals.iter().map(|_| fft.make_output_vec()).collect();
         let mut count = 0usize;
         let mut start = 0;
-        while start + n <= x.len() {
-            let seg = &x[start..start + n];
-            let mean = seg.iter().sum::<f64>() / n as f64;
-            for i in 0..n {
-                buf[i] = (seg[i] - mean) * w[i];
+        while start + n <= len {
+            for (sig, spec) in signals.iter().zip(spectra.iter_mut()) {
+                let seg = &sig[start..start + n];
+                let mean = seg.iter().sum::<f64>() / n as f64;
+                for i in 0..n {
+                    buf[i] = (seg[i] - mean) * w[i];
+                }
+                fft.process(&mut buf, spec)
+                    .map_err(|e| Error::Computation(e.to_string()))?;
             }
-            fft.process(&mut buf, &mut spec)
-                .map_err(|e| Error::Computation(e.to_string()))?;
-            for (a, c) in acc.iter_mut().zip(&spec) {
-                *a += c.norm_sqr();
-            }
+            f(&spectra);
             count += 1;
             start += step;
         }
+        Ok((count, wss))
+    }
+
+    /// Estimates the PSD of `x` sampled at rate `fs` (mean removed per segment).
+    pub fn estimate(&self, x: &[f64], fs: f64) -> Result<Spectrum> {
+        let n = self.segment;
+        let mut acc = vec![0.0; n / 2 + 1];
+        let (count, wss) = self.segments(&[x], |s| {
+            for (a, c) in acc.iter_mut().zip(&s[0]) {
+                *a += c.norm_sqr();
+            }
+        })?;
         let scale = 1.0 / (fs * wss * count as f64);
         let last = acc.len() - 1;
         let psd = acc
