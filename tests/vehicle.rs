@@ -86,6 +86,38 @@ fn the_tyres_carry_the_weight_at_rest() {
     }
 }
 
+/// The vertical tyre forces per axle (front, drive, semitrailer; N) averaged over 2–3 s after the
+/// truck is released at rest.
+fn settled_axle_loads(scene: &Scene) -> [f64; 3] {
+    let (mut sim, _) = scene.build().unwrap();
+    let groups: Vec<Vec<usize>> = ["tyre_front", "tyres_drive", "tyre_trailer"]
+        .iter()
+        .map(|prefix| {
+            sim.model
+                .elements
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| {
+                    matches!(e.kind, ElementKind::Tyre(_)) && e.name.starts_with(prefix)
+                })
+                .map(|(i, _)| i)
+                .collect()
+        })
+        .collect();
+    let mut sums = [0.0; 3];
+    let mut n = 0;
+    for step in 0..3000 {
+        sim.step().unwrap();
+        if step >= 2000 {
+            for (g, s) in groups.iter().zip(sums.iter_mut()) {
+                *s += g.iter().map(|&e| sim.element_outputs(e)[2]).sum::<f64>();
+            }
+            n += 1;
+        }
+    }
+    sums.map(|s| s / n as f64)
+}
+
 /// The axle loads are those the data sheet states (docs/vehicle.md): the tyre forces per axle
 /// at rest against the lever-rule statics of subsystems/data.xacro, 7.1 / 11.5 / 21.4 t, within
 /// 0.5 % (the IFS variant is 10 kg heavier at the front than the rigid axle the statics
@@ -99,34 +131,11 @@ fn axle_loads_match_the_statics() {
         &format!("[run]\nduration_s = 3.0\n{SOLVER}"),
     );
     let scene = Scene::load(&p).unwrap();
-    let (mut sim, _) = scene.build().unwrap();
-    let tyre = |prefix: &str| -> Vec<usize> {
-        sim.model
-            .elements
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| matches!(e.kind, ElementKind::Tyre(_)) && e.name.starts_with(prefix))
-            .map(|(i, _)| i)
-            .collect()
-    };
-    let groups = [
-        tyre("tyre_front"),
-        tyre("tyres_drive"),
-        tyre("tyre_trailer"),
-    ];
-    let mut sums = [0.0; 3];
-    let mut n = 0;
-    for step in 0..3000 {
-        sim.step().unwrap();
-        if step >= 2000 {
-            for (g, s) in groups.iter().zip(sums.iter_mut()) {
-                *s += g.iter().map(|&e| sim.element_outputs(e)[2]).sum::<f64>();
-            }
-            n += 1;
-        }
-    }
     let want_t = [7.1, 11.5, 21.4];
-    let loads: Vec<f64> = sums.iter().map(|s| s / n as f64 / 9.81 / 1000.0).collect();
+    let loads: Vec<f64> = settled_axle_loads(&scene)
+        .iter()
+        .map(|s| s / 9.81 / 1000.0)
+        .collect();
     println!("axle loads {loads:.3?} t (data sheet {want_t:?} t)");
     for (i, &t) in loads.iter().enumerate() {
         assert!((t / want_t[i] - 1.0).abs() < 0.005, "axle {i}: {t} t");
@@ -356,38 +365,13 @@ fn the_derived_half_truck_carries_the_multibody_axle_loads() {
         &format!("[run]\nduration_s = 3.0\n{SOLVER}"),
     );
     let scene = Scene::load(&p).unwrap();
-    let (mut sim, _) = scene.build().unwrap();
-    let groups: Vec<Vec<usize>> = ["tyre_front", "tyres_drive", "tyre_trailer"]
-        .iter()
-        .map(|prefix| {
-            sim.model
-                .elements
-                .iter()
-                .enumerate()
-                .filter(|(_, e)| {
-                    matches!(e.kind, ElementKind::Tyre(_)) && e.name.starts_with(prefix)
-                })
-                .map(|(i, _)| i)
-                .collect()
-        })
-        .collect();
-    let mut sums = [0.0; 3];
-    let mut n = 0;
-    for step in 0..3000 {
-        sim.step().unwrap();
-        if step >= 2000 {
-            for (g, s) in groups.iter().zip(sums.iter_mut()) {
-                *s += g.iter().map(|&e| sim.element_outputs(e)[2]).sum::<f64>();
-            }
-            n += 1;
-        }
-    }
+    let sums = settled_axle_loads(&scene);
     let lumped = truckdyn::control::plants::HalfTruck::from_vehicle(&scene.model)
         .unwrap()
         .static_axle_loads()
         .unwrap();
     for i in 0..3 {
-        let multibody = sums[i] / n as f64;
+        let multibody = sums[i];
         println!(
             "axle {i}: lumped {:.1} N, multibody {multibody:.1} N",
             lumped[i]

@@ -315,27 +315,39 @@ pub(super) fn run(a: &CompareArgs) -> Result<()> {
     if a.statistics {
         return super::compare_stats::run(a);
     }
+    let jobs = pairs_and_jobs(a)?;
+    let runs = load_all(&a.runs, jobs)?;
+    let (rows, cells) = table(&runs)?;
+    print!("{}", render(&runs, &rows, &cells));
+    if let Some(dir) = &a.out {
+        write_cells(dir, &to_csv(&cells), &cells)?;
+    }
+    Ok(())
+}
+
+/// Checks that the runs come in pairs; the threads to run them on (`--jobs`, default the
+/// machine's cores).
+pub(super) fn pairs_and_jobs(a: &CompareArgs) -> Result<usize> {
     if a.runs.len() % 2 != 0 {
         return Err(Error::Input(format!(
             "compare takes runs in pairs A B; got {} runs",
             a.runs.len()
         )));
     }
-    let jobs = a.jobs.unwrap_or_else(|| {
+    Ok(a.jobs.unwrap_or_else(|| {
         std::thread::available_parallelism()
             .map(|n| n.get())
             .unwrap_or(1)
-    });
-    let runs = load_all(&a.runs, jobs)?;
-    let (rows, cells) = table(&runs)?;
-    print!("{}", render(&runs, &rows, &cells));
-    if let Some(dir) = &a.out {
-        super::create_dir(dir)?;
-        super::emit(&to_csv(&cells), Some(&dir.join("compare.csv")))?;
-        let json = serde_json::to_string_pretty(&cells).unwrap_or_default();
-        super::emit(&json, Some(&dir.join("compare.json")))?;
-        eprintln!("wrote {}", dir.join("compare.csv").display());
-    }
+    }))
+}
+
+/// compare.csv and compare.json in `dir`.
+pub(super) fn write_cells<T: serde::Serialize>(dir: &Path, csv: &str, cells: &T) -> Result<()> {
+    super::create_dir(dir)?;
+    super::emit(csv, Some(&dir.join("compare.csv")))?;
+    let json = serde_json::to_string_pretty(cells).unwrap_or_default();
+    super::emit(&json, Some(&dir.join("compare.json")))?;
+    eprintln!("wrote {}", dir.join("compare.csv").display());
     Ok(())
 }
 

@@ -1,7 +1,9 @@
 //! `truckdyn compare --statistics A1 B1 [A2 B2 ...]`: the `[statistics]` figures of pairs of
 //! runs side by side with A's difference from B in % of B.
 
-use super::compare::{by_extension, folder_label, read_summary, stem, CompareArgs};
+use super::compare::{
+    by_extension, folder_label, pairs_and_jobs, read_summary, stem, write_cells, CompareArgs,
+};
 use crate::error::{Error, Result};
 use crate::scene::statistics::Statistic;
 use crate::scene::Scene;
@@ -261,17 +263,7 @@ fn load_all(paths: &[PathBuf], jobs: usize, plot: &[String], plot_s: f64) -> Res
 }
 
 pub(super) fn run(a: &CompareArgs) -> Result<()> {
-    if a.runs.len() % 2 != 0 {
-        return Err(Error::Input(format!(
-            "compare takes runs in pairs A B; got {} runs",
-            a.runs.len()
-        )));
-    }
-    let jobs = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let jobs = pairs_and_jobs(a)?;
     if !(a.plot_s > 0.0 && a.plot_s.is_finite()) {
         return Err(Error::Input(format!(
             "--plot-s {}: must be positive",
@@ -282,11 +274,7 @@ pub(super) fn run(a: &CompareArgs) -> Result<()> {
     let cells = table(&runs)?;
     print!("{}", render(&runs, &cells));
     if let Some(dir) = &a.out {
-        super::create_dir(dir)?;
-        super::emit(&to_csv(&cells), Some(&dir.join("compare.csv")))?;
-        let json = serde_json::to_string_pretty(&cells).unwrap_or_default();
-        super::emit(&json, Some(&dir.join("compare.json")))?;
-        eprintln!("wrote {}", dir.join("compare.csv").display());
+        write_cells(dir, &to_csv(&cells), &cells)?;
         if !a.plot.is_empty() {
             plots(&runs, &cells, &a.plot, dir)?;
         }
