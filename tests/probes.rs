@@ -1,7 +1,8 @@
-//! Vector probes in the link's axes (`frame = "link"`) and the angular-velocity probe, against
-//! the closed form of a disc spinning at a constant rate about a vertical axle: ω about z, the
+//! Vector probes in the link's axes (`frame = "link"`) and the angular-velocity probe against
+//! the closed form of a disc spinning at a constant rate about a vertical axle (ω about z, the
 //! rim point's velocity (0, ω r, 0) and centripetal acceleration (−ω² r, 0, 0) in the disc's
-//! axes, rotating vectors in the world's.
+//! axes, rotating vectors in the world's); the `joint_servo` input against a spring's statics,
+//! natural frequency and forced response.
 mod common;
 
 use truckdyn::scene::Scene;
@@ -80,4 +81,108 @@ fn frame_link_is_refused_where_it_means_nothing() {
         .and_then(|s| s.build().map(|_| ()))
         .unwrap_err();
     assert!(e.to_string().contains("frame"), "{e}");
+}
+
+/// The `joint_servo` input (Rapier's joint motor, force-based): a 100 kg slider on a vertical
+/// prismatic joint held by a servo of k = 1e5 N/m sags by m g / k, and released without damping
+/// oscillates at √(k/m); on a free parent (no ground) it follows a slow target.
+#[test]
+fn a_joint_servo_is_a_spring_on_the_joint_coordinate() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("slider.urdf"),
+        r#"<robot name="slider">
+  <link name="ground"/>
+  <link name="base"><inertial><mass value="400"/><inertia ixx="50" ixy="0" ixz="0" iyy="50" iyz="0" izz="50"/></inertial></link>
+  <link name="slider"><inertial><mass value="100"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="base_free" type="floating"><parent link="ground"/><child link="base"/></joint>
+  <joint name="slide" type="prismatic"><parent link="base"/><child link="slider"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="0" velocity="0"/></joint>
+</robot>"#,
+    )
+    .unwrap();
+    let run = |joints: &str, gravity: f64, damping: f64, target: &str, extra: &str| {
+        let text = format!(
+            "model = \"slider.urdf\"\n[run]\nduration_s = 2.0\n[solver]\njoints = \"{joints}\"\ngravity_m_s2 = [0.0, 0.0, {gravity}]\n\
+             [[inputs]]\ntype = \"joint_servo\"\njoint = \"slide\"\nstiffness = 1e5\ndamping = {damping}\nsignal = {target}\n\
+             {extra}[[probes]]\nname = \"q\"\ntype = \"joint\"\njoint = \"slide\"\n"
+        );
+        std::fs::write(dir.path().join("s.toml"), text).unwrap();
+        let s = Scene::load(&dir.path().join("s.toml")).unwrap();
+        let rec = s.run(&mut |_| {}).unwrap();
+        (rec.column("t_s").unwrap(), rec.column("q_m").unwrap())
+    };
+    // Statics and the free oscillation on a ground-fixed base (the floating joint made fixed).
+    std::fs::write(
+        dir.path().join("slider.urdf"),
+        std::fs::read_to_string(dir.path().join("slider.urdf"))
+            .unwrap()
+            .replace(r#"type="floating""#, r#"type="fixed""#),
+    )
+    .unwrap();
+    for joints in ["multibody", "impulse"] {
+        // Statics: sag m g / k, damped to rest.
+        let (_, q) = run(
+            joints,
+            -9.81,
+            6000.0,
+            "{ type = \"constant\", value = 0.0 }",
+            "",
+        );
+        let sag = q[q.len() - 1];
+        assert!(
+            (sag / (-100.0 * 9.81 / 1e5) - 1.0).abs() < 1e-3,
+            "{joints}: sag {sag}"
+        );
+        // Undamped from the unloaded position: oscillation at √(k/m) about the sag.
+        let (t, q) = run(
+            joints,
+            -9.81,
+            0.0,
+            "{ type = \"constant\", value = 0.0 }",
+            "",
+        );
+        let mean = -100.0 * 9.81 / 1e5;
+        let ups: Vec<f64> = (1..q.len())
+            .filter(|&k| q[k - 1] < mean && q[k] >= mean)
+            .map(|k| t[k])
+            .collect();
+        let period = (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64;
+        let want = std::f64::consts::TAU * (100.0f64 / 1e5).sqrt();
+        assert!(
+            (period / want - 1.0).abs() < 0.01,
+            "{joints}: period {period} vs {want}"
+        );
+    }
+    // A free parent: no gravity, the pair floats; the slider follows a slow 1 cm sine.
+    std::fs::write(
+        dir.path().join("slider.urdf"),
+        std::fs::read_to_string(dir.path().join("slider.urdf"))
+            .unwrap()
+            .replace(r#"type="fixed""#, r#"type="floating""#),
+    )
+    .unwrap();
+    let (t, q) = run(
+        "impulse",
+        0.0,
+        6000.0,
+        "{ type = \"sine\", amplitude = 0.01, frequency_hz = 0.5 }",
+        "",
+    );
+    // The relative coordinate is a spring-damper between the two masses (reduced mass
+    // μ = 100·400/500 = 80 kg): steady state q = A |H| sin(ωt + ∠H), H = k/(k − μω² + i c ω).
+    let (k, c, mu, w) = (1e5f64, 6000.0f64, 80.0f64, std::f64::consts::PI);
+    let (re, im) = (k - mu * w * w, c * w);
+    let den = re * re + im * im;
+    let (hr, hi) = (k * re / den, -k * im / den);
+    let (gain, phase) = ((hr * hr + hi * hi).sqrt(), hi.atan2(hr));
+    let worst = t
+        .iter()
+        .zip(&q)
+        .skip(q.len() / 2)
+        .map(|(t, q)| (q - 0.01 * gain * (w * t + phase).sin()).abs())
+        .fold(0.0f64, f64::max);
+    assert!(
+        worst < 0.01 * 0.01,
+        "error {worst} m against the closed form"
+    );
 }

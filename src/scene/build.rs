@@ -251,6 +251,7 @@ impl Scene {
         let mut loads = Vec::new();
         let mut torques = Vec::new();
         let mut link_torques = Vec::new();
+        let mut servos = Vec::new();
         let mut root_motion = None;
         for (i, inp) in self.spec.inputs.iter().enumerate() {
             let key = format!("inputs[{i}]");
@@ -307,6 +308,20 @@ impl Scene {
                         torque: Box::new(move |t| signal.value(t)),
                     });
                 }
+                InputSection::JointServo {
+                    joint,
+                    signal,
+                    stiffness,
+                    damping,
+                } => {
+                    let signal = self.signal(&key, signal, &road)?;
+                    servos.push(crate::sim::JointServo {
+                        joint: self.joint(&key, joint)?,
+                        target: Box::new(move |t| signal.value(t)),
+                        stiffness: *stiffness,
+                        damping: *damping,
+                    });
+                }
                 InputSection::BodyMotion {
                     file,
                     prefix,
@@ -339,6 +354,7 @@ impl Scene {
                 loads,
                 torques,
                 link_torques,
+                servos,
                 root_motion,
                 initial,
                 environment,

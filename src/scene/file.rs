@@ -317,6 +317,21 @@ pub enum InputSection {
         /// Torque, N m.
         signal: Signal,
     },
+    /// A compliant servo: Rapier's joint motor pulls the one-DoF joint's coordinate towards
+    /// `signal(t)` (m or rad) as a spring of `stiffness` (N/m or N m/rad) with `damping` (N s/m
+    /// or N m s/rad) on its rate; unlike `joint_motion` the parent may move (a steering gear on
+    /// the frame: the rack towards the steering-wheel angle × the gear ratio).
+    JointServo {
+        /// Joint name.
+        joint: String,
+        /// Target coordinate.
+        signal: Signal,
+        /// Servo stiffness.
+        stiffness: f64,
+        /// Damping on the joint rate.
+        #[serde(default)]
+        damping: f64,
+    },
     /// The model's root link follows a recorded rigid motion (a `pose` probe's columns
     /// `PREFIX_x_m … PREFIX_qz` against `t_s` in a CSV file, e.g. the tractor frame of a ride
     /// run): the root becomes a kinematic body. The motion is taken relative to the first row

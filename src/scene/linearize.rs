@@ -87,6 +87,12 @@ impl Scene {
                 }
                 // The root is the ground of the linear model, held at its t = 0 pose.
                 InputSection::BodyMotion { .. } => {}
+                InputSection::JointServo { .. } => {
+                    return Err(self.err(
+                        &key,
+                        "joint_servo inputs are not linearised yet (a servo is Rapier's joint motor, not a model force)",
+                    ))
+                }
             }
         }
         if !inputs.is_empty() {

@@ -84,6 +84,7 @@ impl Simulation {
             loads,
             torques,
             link_torques,
+            servos,
             root_motion,
             initial,
             environment,
@@ -91,6 +92,19 @@ impl Simulation {
             initial_speed_m_s,
             speed_control,
         } = setup;
+        for sv in &servos {
+            let j = &model.joints[sv.joint];
+            let ok = sv.stiffness >= 0.0
+                && sv.damping >= 0.0
+                && sv.stiffness.is_finite()
+                && sv.damping.is_finite();
+            if j.kind.dofs() != 1 || !ok {
+                return Err(Error::Input(format!(
+                    "servo on joint \"{}\": needs a revolute, continuous or prismatic joint and a finite, non-negative stiffness and damping",
+                    j.name
+                )));
+            }
+        }
         if let Some(t) = link_torques.iter().find(|t| {
             t.link >= model.links.len()
                 || !(t.axis.norm() > 1e-12)
@@ -421,6 +435,7 @@ impl Simulation {
             loads,
             torques,
             link_torques,
+            servos,
             root_motion,
             controllers,
             speed_control,

@@ -104,6 +104,21 @@ impl RootMotion {
     }
 }
 
+/// A compliant servo on a one-DoF joint (any parent): Rapier's joint motor pulls the joint
+/// coordinate towards `target(t)` as a spring `stiffness` (N/m or N m/rad) with `damping`
+/// (N s/m or N m s/rad) on the joint rate — e.g. a steering gear whose torsion bar, referred to
+/// the rack, is the stiffness and whose input is the steering-wheel angle × the gear ratio.
+pub struct JointServo {
+    /// Joint index.
+    pub joint: usize,
+    /// Target coordinate as a function of time (m or rad).
+    pub target: Box<dyn Fn(f64) -> f64 + Send>,
+    /// Spring stiffness of the servo.
+    pub stiffness: f64,
+    /// Damping on the joint rate.
+    pub damping: f64,
+}
+
 /// Initial coordinate and rate of a one-DoF joint.
 #[derive(Debug, Clone, Copy)]
 pub struct InitialJoint {
@@ -164,6 +179,8 @@ pub struct Setup {
     pub torques: Vec<JointTorque>,
     /// Torques on links about link-fixed axes.
     pub link_torques: Vec<LinkTorque>,
+    /// Compliant servos on joints.
+    pub servos: Vec<JointServo>,
     /// A recorded motion of the root link (then a kinematic body instead of the fixed ground).
     pub root_motion: Option<RootMotion>,
     /// Initial joint coordinates and rates.

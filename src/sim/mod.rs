@@ -14,7 +14,8 @@ mod timings;
 pub mod world;
 
 pub use inputs::{
-    Driver, InitialJoint, JointTorque, LinkTorque, Load, RootMotion, Setup, SpeedControl,
+    Driver, InitialJoint, JointServo, JointTorque, LinkTorque, Load, RootMotion, Setup,
+    SpeedControl,
 };
 pub use settings::{JointMode, SolverSettings};
 pub use signal::Signal;

@@ -85,6 +85,7 @@ pub struct Simulation {
     pub(super) loads: Vec<Load>,
     pub(super) torques: Vec<JointTorque>,
     pub(super) link_torques: Vec<super::inputs::LinkTorque>,
+    pub(super) servos: Vec<super::inputs::JointServo>,
     pub(super) root_motion: Option<super::inputs::RootMotion>,
     pub(super) controllers: Vec<super::control::ControlLoop>,
     pub(super) speed_control: Option<super::inputs::SpeedControl>,
@@ -153,6 +154,37 @@ impl Simulation {
             let pose = m.pose(t_next) * self.link_offset[root].inverse();
             let hd = self.bodies[self.link_body[root]].handle;
             self.rigid_bodies[hd].set_next_kinematic_position(pose_to_rapier(&pose));
+        }
+        for sv in &self.servos {
+            let j = &self.model.joints[sv.joint];
+            let axis = if j.kind == crate::model::JointKind::Prismatic {
+                rapier3d_f64::prelude::JointAxis::LinX
+            } else {
+                rapier3d_f64::prelude::JointAxis::AngX
+            };
+            let target = (sv.target)(t_next);
+            if let Some(h) = self.tree_impulse[sv.joint] {
+                if let Some(ij) = self.impulse_joints.get_mut(h, true) {
+                    ij.data
+                        .set_motor_model(axis, rapier3d_f64::prelude::MotorModel::ForceBased)
+                        .set_motor_position(axis, target, sv.stiffness, sv.damping);
+                }
+            } else {
+                let h = self.bodies[self.link_body[j.child]].handle;
+                if let Some(id) = self.multibody_joints.rigid_body_link(h).copied() {
+                    if let Some(mb) = self.multibody_joints.get_multibody_mut(id.multibody) {
+                        if let Some(link) = mb.link_mut(id.id) {
+                            link.joint
+                                .data
+                                .set_motor_model(
+                                    axis,
+                                    rapier3d_f64::prelude::MotorModel::ForceBased,
+                                )
+                                .set_motor_position(axis, target, sv.stiffness, sv.damping);
+                        }
+                    }
+                }
+            }
         }
         for d in &self.drivers {
             let j = &self.model.joints[d.joint];
