@@ -185,4 +185,10 @@ fn a_joint_servo_is_a_spring_on_the_joint_coordinate() {
         worst < 0.01 * 0.01,
         "error {worst} m against the closed form"
     );
+    // Not linearised yet: linearize and modes say so instead of treating the joint as free.
+    let s = Scene::load(&dir.path().join("s.toml")).unwrap();
+    let e = s.linearize(&[], &[]).unwrap_err().to_string();
+    assert!(e.contains("joint_servo"), "{e}");
+    let e = s.modes("slider", 10.0, 1e-4).unwrap_err().to_string();
+    assert!(e.contains("joint_servo"), "{e}");
 }

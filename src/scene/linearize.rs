@@ -210,10 +210,19 @@ impl Scene {
         }
         let mut driven = Vec::new();
         for (i, inp) in self.spec.inputs.iter().enumerate() {
-            if let InputSection::JointMotion { joint, signal } = inp {
-                let key = format!("inputs[{i}]");
-                let j = self.joint(&key, joint)?;
-                driven.push((j, self.signal(&key, signal, &self.road()?)?.value(0.0)));
+            let key = format!("inputs[{i}]");
+            match inp {
+                InputSection::JointMotion { joint, signal } => {
+                    let j = self.joint(&key, joint)?;
+                    driven.push((j, self.signal(&key, signal, &self.road()?)?.value(0.0)));
+                }
+                InputSection::JointServo { .. } => {
+                    return Err(self.err(
+                        &key,
+                        "joint_servo inputs are not linearised yet (a servo is Rapier's joint motor, not a model force)",
+                    ))
+                }
+                _ => {}
             }
         }
         let model = with_equivalent_mounts(&self.model, mount_freq_hz, mount_amp_m)?;
