@@ -4,7 +4,10 @@
 //! `math` name bare and as `math.x`, and `xacro.load_yaml / arg / message / warning / error /
 //! fatal / tokenize / abs_filename / dotify`.
 
+use super::methods::method;
 use super::parse::{BinOp, CmpOp, Expr};
+use super::pyformat::percent_format;
+use super::pymath::{builtin_math, math_call};
 use super::table::TableRef;
 use super::value::{parse_py_float, parse_py_int, range_len, Val};
 use std::cmp::Ordering;
@@ -28,7 +31,7 @@ pub trait Env {
     fn max_bytes(&self) -> usize;
 }
 
-type R = Result<Val, String>;
+pub(super) type R = Result<Val, String>;
 
 /// An environment with xacro's global symbols only (no properties, files or args): used for
 /// the unit tags of YAML files (`!degrees 90`, `!radians pi/2`).
@@ -112,7 +115,7 @@ const PYTHON: &[&str] = &[
 ];
 
 /// `math` functions.
-const MATH_FNS: &[&str] = &[
+pub(super) const MATH_FNS: &[&str] = &[
     "sqrt",
     "sin",
     "cos",
@@ -167,7 +170,7 @@ fn math_const(name: &str) -> Option<f64> {
     })
 }
 
-fn find(list: &'static [&'static str], name: &str) -> Option<&'static str> {
+pub(super) fn find(list: &'static [&'static str], name: &str) -> Option<&'static str> {
     list.iter().copied().find(|n| *n == name)
 }
 
@@ -426,7 +429,7 @@ fn attribute(o: &Val, name: &str, env: &mut dyn Env) -> R {
 }
 
 /// Python's `int()` of a number used as an index.
-fn int_of(v: &Val, what: &str) -> Result<i128, String> {
+pub(super) fn int_of(v: &Val, what: &str) -> Result<i128, String> {
     match v {
         Val::Int(i) => Ok(*i),
         Val::Bool(b) => Ok(*b as i128),
@@ -437,7 +440,7 @@ fn int_of(v: &Val, what: &str) -> Result<i128, String> {
     }
 }
 
-fn norm_index(i: i128, len: usize) -> Option<usize> {
+pub(super) fn norm_index(i: i128, len: usize) -> Option<usize> {
     let n = len as i128;
     let j = if i < 0 { i + n } else { i };
     (0..n).contains(&j).then_some(j as usize)
@@ -572,11 +575,11 @@ fn op_name(op: BinOp) -> &'static str {
     }
 }
 
-fn overflow() -> String {
+pub(super) fn overflow() -> String {
     "integer overflow: truckdyn's integers are 128-bit".into()
 }
 
-fn check_len(n: usize, max: usize) -> Result<(), String> {
+pub(super) fn check_len(n: usize, max: usize) -> Result<(), String> {
     if n > max {
         Err(format!(
             "a value of {n} bytes/items exceeds the limit of {max} (--max-output-bytes)"
@@ -601,7 +604,7 @@ fn py_fmod(a: f64, b: f64) -> f64 {
     }
 }
 
-fn binary(op: BinOp, x: &Val, y: &Val, max: usize) -> R {
+pub(super) fn binary(op: BinOp, x: &Val, y: &Val, max: usize) -> R {
     if let (Some(a), Some(b)) = (num(x), num(y)) {
         return arith(op, a, b);
     }
@@ -864,12 +867,12 @@ fn is_same(a: &Val, b: &Val) -> bool {
     }
 }
 
-fn float_of(v: &Val, f: &str) -> Result<f64, String> {
+pub(super) fn float_of(v: &Val, f: &str) -> Result<f64, String> {
     v.as_f64()
         .ok_or_else(|| format!("{f}() needs a number, not '{}'", v.type_name()))
 }
 
-fn nargs(f: &str, a: &[Val], lo: usize, hi: usize) -> Result<(), String> {
+pub(super) fn nargs(f: &str, a: &[Val], lo: usize, hi: usize) -> Result<(), String> {
     if a.len() < lo || a.len() > hi {
         let want = if lo == hi {
             format!("{lo}")
@@ -891,11 +894,11 @@ fn no_kwargs(f: &str, kw: &[(Rc<str>, Val)]) -> Result<(), String> {
     }
 }
 
-fn kwarg<'a>(kw: &'a [(Rc<str>, Val)], name: &str) -> Option<&'a Val> {
+pub(super) fn kwarg<'a>(kw: &'a [(Rc<str>, Val)], name: &str) -> Option<&'a Val> {
     kw.iter().find(|(k, _)| &**k == name).map(|(_, v)| v)
 }
 
-fn float_to_int(x: f64, f: &str) -> Result<i128, String> {
+pub(super) fn float_to_int(x: f64, f: &str) -> Result<i128, String> {
     if !x.is_finite() {
         return Err(format!(
             "cannot convert float {} to integer in {f}()",
@@ -1329,196 +1332,6 @@ fn call(f: &Val, a: Vec<Val>, kw: Vec<(Rc<str>, Val)>, env: &mut dyn Env) -> R {
     }
 }
 
-fn builtin_math(name: &str, a: &[Val]) -> R {
-    if find(MATH_FNS, name).is_some() {
-        return math_call(name, a);
-    }
-    Err(format!("{name}() is not available"))
-}
-
-fn math_call(f: &str, a: &[Val]) -> R {
-    let one = |a: &[Val]| -> Result<f64, String> {
-        nargs(f, a, 1, 1)?;
-        float_of(&a[0], f)
-    };
-    let two = |a: &[Val]| -> Result<(f64, f64), String> {
-        nargs(f, a, 2, 2)?;
-        Ok((float_of(&a[0], f)?, float_of(&a[1], f)?))
-    };
-    let domain = |ok: bool, x: f64| -> R {
-        if ok {
-            Ok(Val::Float(x))
-        } else {
-            Err(format!("math domain error in {f}()"))
-        }
-    };
-    match f {
-        "sqrt" => {
-            let x = one(a)?;
-            domain(x >= 0.0, x.sqrt())
-        }
-        "sin" => Ok(Val::Float(one(a)?.sin())),
-        "cos" => Ok(Val::Float(one(a)?.cos())),
-        "tan" => Ok(Val::Float(one(a)?.tan())),
-        "asin" => {
-            let x = one(a)?;
-            domain((-1.0..=1.0).contains(&x), x.asin())
-        }
-        "acos" => {
-            let x = one(a)?;
-            domain((-1.0..=1.0).contains(&x), x.acos())
-        }
-        "atan" => Ok(Val::Float(one(a)?.atan())),
-        "atan2" => {
-            let (y, x) = two(a)?;
-            Ok(Val::Float(y.atan2(x)))
-        }
-        "sinh" => Ok(Val::Float(one(a)?.sinh())),
-        "cosh" => Ok(Val::Float(one(a)?.cosh())),
-        "tanh" => Ok(Val::Float(one(a)?.tanh())),
-        "asinh" => Ok(Val::Float(one(a)?.asinh())),
-        "acosh" => {
-            let x = one(a)?;
-            domain(x >= 1.0, x.acosh())
-        }
-        "atanh" => {
-            let x = one(a)?;
-            domain(x > -1.0 && x < 1.0, x.atanh())
-        }
-        "exp" => Ok(Val::Float(one(a)?.exp())),
-        "exp2" => Ok(Val::Float(one(a)?.exp2())),
-        "expm1" => Ok(Val::Float(one(a)?.exp_m1())),
-        "log" => {
-            nargs(f, a, 1, 2)?;
-            let x = float_of(&a[0], f)?;
-            if x <= 0.0 {
-                return Err("math domain error in log()".into());
-            }
-            match a.get(1) {
-                Some(b) => {
-                    let b = float_of(b, f)?;
-                    domain(b > 0.0 && b != 1.0, x.ln() / b.ln())
-                }
-                None => Ok(Val::Float(x.ln())),
-            }
-        }
-        "log10" => {
-            let x = one(a)?;
-            domain(x > 0.0, x.log10())
-        }
-        "log2" => {
-            let x = one(a)?;
-            domain(x > 0.0, x.log2())
-        }
-        "log1p" => {
-            let x = one(a)?;
-            domain(x > -1.0, x.ln_1p())
-        }
-        "cbrt" => Ok(Val::Float(one(a)?.cbrt())),
-        "pow" => {
-            let (x, y) = two(a)?;
-            domain(
-                !(x < 0.0 && y.fract() != 0.0 || x == 0.0 && y < 0.0),
-                x.powf(y),
-            )
-        }
-        "fabs" => Ok(Val::Float(one(a)?.abs())),
-        "floor" | "ceil" | "trunc" => {
-            nargs(f, a, 1, 1)?;
-            if let Val::Int(i) = a[0] {
-                return Ok(Val::Int(i));
-            }
-            let x = float_of(&a[0], f)?;
-            let r = match f {
-                "floor" => x.floor(),
-                "ceil" => x.ceil(),
-                _ => x.trunc(),
-            };
-            Ok(Val::Int(float_to_int(r, f)?))
-        }
-        "fmod" => {
-            let (x, y) = two(a)?;
-            domain(y != 0.0, x % y)
-        }
-        "hypot" => {
-            let v: Vec<f64> = a.iter().map(|x| float_of(x, f)).collect::<Result<_, _>>()?;
-            Ok(Val::Float(v.iter().map(|x| x * x).sum::<f64>().sqrt()))
-        }
-        "copysign" => {
-            let (x, y) = two(a)?;
-            Ok(Val::Float(x.copysign(y)))
-        }
-        "degrees" => Ok(Val::Float(one(a)?.to_degrees())),
-        "radians" => Ok(Val::Float(one(a)?.to_radians())),
-        "isnan" => Ok(Val::Bool(one(a)?.is_nan())),
-        "isinf" => Ok(Val::Bool(one(a)?.is_infinite())),
-        "isfinite" => Ok(Val::Bool(one(a)?.is_finite())),
-        "isclose" => {
-            let (x, y) = two(a)?;
-            Ok(Val::Bool(
-                x == y || (x - y).abs() <= 1e-9 * x.abs().max(y.abs()),
-            ))
-        }
-        "factorial" => {
-            nargs(f, a, 1, 1)?;
-            let n = int_of(&a[0], "factorial() argument")?;
-            if n < 0 {
-                return Err("factorial() not defined for negative values".into());
-            }
-            let mut r: i128 = 1;
-            for k in 2..=n {
-                r = r.checked_mul(k).ok_or_else(overflow)?;
-            }
-            Ok(Val::Int(r))
-        }
-        "gcd" => {
-            let mut g: i128 = 0;
-            for v in a {
-                let mut x = int_of(v, "gcd() argument")?.abs();
-                let mut y = g;
-                while y != 0 {
-                    (x, y) = (y, x % y);
-                }
-                g = x;
-            }
-            Ok(Val::Int(g))
-        }
-        "dist" => {
-            nargs(f, a, 2, 2)?;
-            let p = a[0].items(1 << 20)?;
-            let q = a[1].items(1 << 20)?;
-            if p.len() != q.len() {
-                return Err("dist() needs points of the same dimension".into());
-            }
-            let mut s = 0.0;
-            for (x, y) in p.iter().zip(q.iter()) {
-                let d = float_of(x, f)? - float_of(y, f)?;
-                s += d * d;
-            }
-            Ok(Val::Float(s.sqrt()))
-        }
-        "fsum" | "prod" => {
-            nargs(f, a, 1, 1)?;
-            let items = a[0].items(1 << 20)?;
-            let mut acc = if f == "prod" {
-                Val::Int(1)
-            } else {
-                Val::Float(0.0)
-            };
-            for v in items {
-                acc = binary(
-                    if f == "prod" { BinOp::Mul } else { BinOp::Add },
-                    &acc,
-                    &v,
-                    1 << 20,
-                )?;
-            }
-            Ok(acc)
-        }
-        other => Err(format!("math.{other}() is not available")),
-    }
-}
-
 fn xacro_call(f: &str, a: Vec<Val>, kw: Vec<(Rc<str>, Val)>, env: &mut dyn Env) -> R {
     let text = |a: &[Val]| {
         a.iter()
@@ -1570,550 +1383,6 @@ fn xacro_call(f: &str, a: Vec<Val>, kw: Vec<(Rc<str>, Val)>, env: &mut dyn Env) 
         }
         other => Err(format!("xacro.{other}() is not available")),
     }
-}
-
-fn str_arg(f: &str, v: &Val) -> Result<Rc<str>, String> {
-    match v {
-        Val::Str(s) => Ok(s.clone()),
-        other => Err(format!(
-            "{f}() argument must be str, not '{}'",
-            other.type_name()
-        )),
-    }
-}
-
-fn strip_chars<'a>(s: &'a str, a: &[Val], f: &str, mode: u8) -> Result<&'a str, String> {
-    let chars: Option<Rc<str>> = match a.first() {
-        None | Some(Val::None) => None,
-        Some(v) => Some(str_arg(f, v)?),
-    };
-    let pat = |c: char| match &chars {
-        Some(cs) => cs.contains(c),
-        None => c.is_whitespace(),
-    };
-    Ok(match mode {
-        0 => s.trim_matches(pat),
-        1 => s.trim_start_matches(pat),
-        _ => s.trim_end_matches(pat),
-    })
-}
-
-fn method(o: &Val, m: &str, a: Vec<Val>, kw: Vec<(Rc<str>, Val)>, env: &mut dyn Env) -> R {
-    let max = env.max_bytes();
-    match o {
-        Val::Str(s) => {
-            let s: &str = s;
-            Ok(match m {
-                "upper" => Val::str(s.to_uppercase()),
-                "lower" => Val::str(s.to_lowercase()),
-                "strip" => Val::str(strip_chars(s, &a, m, 0)?),
-                "lstrip" => Val::str(strip_chars(s, &a, m, 1)?),
-                "rstrip" => Val::str(strip_chars(s, &a, m, 2)?),
-                "split" | "rsplit" => {
-                    let sep = match a.first().or_else(|| kwarg(&kw, "sep")) {
-                        None | Some(Val::None) => None,
-                        Some(v) => Some(str_arg(m, v)?),
-                    };
-                    let maxsplit = match a.get(1).or_else(|| kwarg(&kw, "maxsplit")) {
-                        Some(v) => int_of(v, "maxsplit")?,
-                        None => -1,
-                    };
-                    let parts: Vec<String> = match &sep {
-                        Some(p) if p.is_empty() => return Err("empty separator".into()),
-                        Some(p) => {
-                            if maxsplit < 0 {
-                                s.split(&**p).map(String::from).collect()
-                            } else if m == "split" {
-                                s.splitn(maxsplit as usize + 1, &**p)
-                                    .map(String::from)
-                                    .collect()
-                            } else {
-                                let mut v: Vec<String> = s
-                                    .rsplitn(maxsplit as usize + 1, &**p)
-                                    .map(String::from)
-                                    .collect();
-                                v.reverse();
-                                v
-                            }
-                        }
-                        None => {
-                            let words: Vec<&str> = s.split_whitespace().collect();
-                            if maxsplit < 0 || words.len() <= maxsplit as usize {
-                                words.into_iter().map(String::from).collect()
-                            } else if m == "split" {
-                                // The rest keeps its inner white space.
-                                let mut v = Vec::new();
-                                let mut rest = s.trim_start();
-                                for _ in 0..maxsplit {
-                                    let end = rest.find(char::is_whitespace).unwrap_or(rest.len());
-                                    v.push(rest[..end].to_string());
-                                    rest = rest[end..].trim_start();
-                                }
-                                if !rest.is_empty() {
-                                    v.push(rest.to_string());
-                                }
-                                v
-                            } else {
-                                words.into_iter().map(String::from).collect()
-                            }
-                        }
-                    };
-                    Val::list(parts.into_iter().map(Val::str).collect())
-                }
-                "replace" => {
-                    nargs(m, &a, 2, 3)?;
-                    let old = str_arg(m, &a[0])?;
-                    let new = str_arg(m, &a[1])?;
-                    let r = match a.get(2) {
-                        Some(c) => {
-                            let c = int_of(c, "replace() count")?;
-                            if c < 0 {
-                                s.replace(&*old, &new)
-                            } else {
-                                s.replacen(&*old, &new, c as usize)
-                            }
-                        }
-                        None => s.replace(&*old, &new),
-                    };
-                    check_len(r.len(), max)?;
-                    Val::str(r)
-                }
-                "startswith" | "endswith" => {
-                    nargs(m, &a, 1, 1)?;
-                    let pats: Vec<Val> = match &a[0] {
-                        Val::Tuple(t) => t.to_vec(),
-                        v => vec![v.clone()],
-                    };
-                    let mut hit = false;
-                    for p in pats {
-                        let p = str_arg(m, &p)?;
-                        hit |= if m == "startswith" {
-                            s.starts_with(&*p)
-                        } else {
-                            s.ends_with(&*p)
-                        };
-                    }
-                    Val::Bool(hit)
-                }
-                "join" => {
-                    nargs(m, &a, 1, 1)?;
-                    let items = a[0].items(max)?;
-                    let mut parts = Vec::with_capacity(items.len());
-                    for v in items {
-                        parts.push(str_arg(m, &v)?.to_string());
-                    }
-                    let r = parts.join(s);
-                    check_len(r.len(), max)?;
-                    Val::str(r)
-                }
-                "find" | "rfind" | "index" | "count" => {
-                    nargs(m, &a, 1, 1)?;
-                    let p = str_arg(m, &a[0])?;
-                    let char_pos = |b: usize| s[..b].chars().count() as i128;
-                    match m {
-                        "count" => Val::Int(if p.is_empty() {
-                            s.chars().count() as i128 + 1
-                        } else {
-                            s.matches(&*p).count() as i128
-                        }),
-                        "find" => Val::Int(s.find(&*p).map(char_pos).unwrap_or(-1)),
-                        "rfind" => Val::Int(s.rfind(&*p).map(char_pos).unwrap_or(-1)),
-                        _ => Val::Int(
-                            s.find(&*p)
-                                .map(char_pos)
-                                .ok_or_else(|| "substring not found".to_string())?,
-                        ),
-                    }
-                }
-                "isdigit" => Val::Bool(!s.is_empty() && s.chars().all(|c| c.is_ascii_digit())),
-                "isalpha" => Val::Bool(!s.is_empty() && s.chars().all(char::is_alphabetic)),
-                "isalnum" => Val::Bool(!s.is_empty() && s.chars().all(char::is_alphanumeric)),
-                "isspace" => Val::Bool(!s.is_empty() && s.chars().all(char::is_whitespace)),
-                "isupper" => Val::Bool(
-                    s.chars().any(char::is_alphabetic) && !s.chars().any(char::is_lowercase),
-                ),
-                "islower" => Val::Bool(
-                    s.chars().any(char::is_alphabetic) && !s.chars().any(char::is_uppercase),
-                ),
-                "capitalize" => {
-                    let mut c = s.chars();
-                    Val::str(match c.next() {
-                        Some(f) => {
-                            f.to_uppercase().collect::<String>() + &c.as_str().to_lowercase()
-                        }
-                        None => String::new(),
-                    })
-                }
-                "title" => {
-                    let mut out = String::new();
-                    let mut prev_alpha = false;
-                    for c in s.chars() {
-                        if c.is_alphabetic() {
-                            if prev_alpha {
-                                out.extend(c.to_lowercase());
-                            } else {
-                                out.extend(c.to_uppercase());
-                            }
-                            prev_alpha = true;
-                        } else {
-                            out.push(c);
-                            prev_alpha = false;
-                        }
-                    }
-                    Val::str(out)
-                }
-                "zfill" => {
-                    nargs(m, &a, 1, 1)?;
-                    let w = int_of(&a[0], "zfill() width")?.max(0) as usize;
-                    check_len(w, max)?;
-                    let n = s.chars().count();
-                    if n >= w {
-                        Val::str(s)
-                    } else {
-                        let (sign, body) = match s.strip_prefix(['+', '-']) {
-                            Some(b) => (&s[..1], b),
-                            None => ("", s),
-                        };
-                        Val::str(format!("{sign}{}{body}", "0".repeat(w - n)))
-                    }
-                }
-                "splitlines" => Val::list(s.lines().map(Val::str).collect()),
-                "format" => return Err(
-                    "str.format() is not usable in xacro (a `}` ends `${...}`); use '%s' % value"
-                        .into(),
-                ),
-                other => {
-                    return Err(format!(
-                        "'str' object has no method '{other}' (in truckdyn)"
-                    ))
-                }
-            })
-        }
-        Val::List(l) => match m {
-            "pop" => {
-                nargs(m, &a, 0, 1)?;
-                let mut v = l.borrow_mut();
-                if v.is_empty() {
-                    return Err("pop from empty list".into());
-                }
-                let i = match a.first() {
-                    Some(x) => {
-                        let k = int_of(x, "pop index")?;
-                        norm_index(k, v.len()).ok_or("pop index out of range")?
-                    }
-                    None => v.len() - 1,
-                };
-                Ok(v.remove(i))
-            }
-            "append" => {
-                nargs(m, &a, 1, 1)?;
-                let mut v = l.borrow_mut();
-                check_len(v.len() + 1, max)?;
-                v.push(a[0].clone());
-                Ok(Val::None)
-            }
-            "extend" => {
-                nargs(m, &a, 1, 1)?;
-                let items = a[0].items(max)?;
-                let mut v = l.borrow_mut();
-                check_len(v.len() + items.len(), max)?;
-                v.extend(items);
-                Ok(Val::None)
-            }
-            "insert" => {
-                nargs(m, &a, 2, 2)?;
-                let mut v = l.borrow_mut();
-                let k = int_of(&a[0], "insert index")?;
-                let n = v.len() as i128;
-                let i = if k < 0 { (k + n).max(0) } else { k.min(n) } as usize;
-                v.insert(i, a[1].clone());
-                Ok(Val::None)
-            }
-            "remove" => {
-                nargs(m, &a, 1, 1)?;
-                let mut v = l.borrow_mut();
-                let i = v
-                    .iter()
-                    .position(|x| py_eq(x, &a[0]))
-                    .ok_or("list.remove(x): x not in list")?;
-                v.remove(i);
-                Ok(Val::None)
-            }
-            "index" => {
-                nargs(m, &a, 1, 1)?;
-                l.borrow()
-                    .iter()
-                    .position(|x| py_eq(x, &a[0]))
-                    .map(|i| Val::Int(i as i128))
-                    .ok_or_else(|| format!("{} is not in list", a[0].repr()))
-            }
-            "count" => {
-                nargs(m, &a, 1, 1)?;
-                Ok(Val::Int(
-                    l.borrow().iter().filter(|x| py_eq(x, &a[0])).count() as i128,
-                ))
-            }
-            "copy" => Ok(Val::list(l.borrow().clone())),
-            "reverse" => {
-                l.borrow_mut().reverse();
-                Ok(Val::None)
-            }
-            other => Err(format!(
-                "'list' object has no method '{other}' (in truckdyn)"
-            )),
-        },
-        Val::Tuple(t) => match m {
-            "index" => {
-                nargs(m, &a, 1, 1)?;
-                t.iter()
-                    .position(|x| py_eq(x, &a[0]))
-                    .map(|i| Val::Int(i as i128))
-                    .ok_or_else(|| format!("{} is not in tuple", a[0].repr()))
-            }
-            "count" => {
-                nargs(m, &a, 1, 1)?;
-                Ok(Val::Int(
-                    t.iter().filter(|x| py_eq(x, &a[0])).count() as i128
-                ))
-            }
-            other => Err(format!("'tuple' object has no method '{other}'")),
-        },
-        Val::Dict(d) => match m {
-            "keys" => Ok(Val::list(d.iter().map(|(k, _)| k.clone()).collect())),
-            "values" => Ok(Val::list(d.iter().map(|(_, v)| v.clone()).collect())),
-            "items" => Ok(Val::list(
-                d.iter()
-                    .map(|(k, v)| Val::Tuple(vec![k.clone(), v.clone()].into()))
-                    .collect(),
-            )),
-            "get" => {
-                nargs(m, &a, 1, 2)?;
-                Ok(d.iter()
-                    .find(|(k, _)| py_eq(k, &a[0]))
-                    .map(|(_, v)| v.clone())
-                    .unwrap_or_else(|| a.get(1).cloned().unwrap_or(Val::None)))
-            }
-            other => Err(format!("'dict' object has no method '{other}'")),
-        },
-        other => Err(format!(
-            "'{}' object has no attribute '{m}'",
-            other.type_name()
-        )),
-    }
-}
-
-/// Python's `format % args` (`%s %r %d %i %f %e %g %x %o %c %%`, flags `-+ 0#`, width, precision).
-fn percent_format(f: &str, args: &Val) -> Result<String, String> {
-    let items: Vec<Val> = match args {
-        Val::Tuple(t) => t.to_vec(),
-        other => vec![other.clone()],
-    };
-    let mut it = items.into_iter();
-    let mut out = String::new();
-    let mut chars = f.chars().peekable();
-    while let Some(c) = chars.next() {
-        if c != '%' {
-            out.push(c);
-            continue;
-        }
-        let mut flags = String::new();
-        while let Some(&c) = chars.peek() {
-            if "-+ 0#".contains(c) {
-                flags.push(c);
-                chars.next();
-            } else {
-                break;
-            }
-        }
-        let mut width = String::new();
-        while let Some(&c) = chars.peek() {
-            if c.is_ascii_digit() {
-                width.push(c);
-                chars.next();
-            } else {
-                break;
-            }
-        }
-        let mut prec: Option<usize> = None;
-        if chars.peek() == Some(&'.') {
-            chars.next();
-            let mut p = String::new();
-            while let Some(&c) = chars.peek() {
-                if c.is_ascii_digit() {
-                    p.push(c);
-                    chars.next();
-                } else {
-                    break;
-                }
-            }
-            prec = Some(p.parse().unwrap_or(0).min(100));
-        }
-        let conv = chars.next().ok_or("incomplete format: a `%` at the end")?;
-        if conv == '%' {
-            out.push('%');
-            continue;
-        }
-        let arg = it.next().ok_or("not enough arguments for format string")?;
-        let body = match conv {
-            's' => {
-                let s = arg.to_py_str();
-                match prec {
-                    Some(p) => s.chars().take(p).collect(),
-                    None => s,
-                }
-            }
-            'r' => arg.repr(),
-            'd' | 'i' | 'u' => {
-                let i = match &arg {
-                    Val::Float(x) => float_to_int(x.trunc(), "%d")?,
-                    v => int_of(v, "%d format")?,
-                };
-                sign(i < 0, &flags) + &i.unsigned_abs().to_string()
-            }
-            'x' | 'X' | 'o' => {
-                let i = int_of(&arg, "%x format")?;
-                let digits = match conv {
-                    'x' => format!("{:x}", i.unsigned_abs()),
-                    'X' => format!("{:X}", i.unsigned_abs()),
-                    _ => format!("{:o}", i.unsigned_abs()),
-                };
-                let alt = if flags.contains('#') {
-                    match conv {
-                        'x' => "0x",
-                        'X' => "0X",
-                        _ => "0o",
-                    }
-                } else {
-                    ""
-                };
-                sign(i < 0, &flags) + alt + &digits
-            }
-            'c' => match &arg {
-                Val::Str(s) => s.to_string(),
-                v => int_of(v, "%c")
-                    .ok()
-                    .and_then(|i| u32::try_from(i).ok())
-                    .and_then(char::from_u32)
-                    .map(String::from)
-                    .ok_or("%c requires an int or a character")?,
-            },
-            'f' | 'F' | 'e' | 'E' | 'g' | 'G' => {
-                let x = arg.as_f64().ok_or_else(|| {
-                    format!(
-                        "%{conv} format: a real number is required, not {}",
-                        arg.type_name()
-                    )
-                })?;
-                format_float(x, conv, prec.unwrap_or(6), &flags)
-            }
-            other => return Err(format!("unsupported format character '{other}'")),
-        };
-        let w: usize = width.parse().unwrap_or(0).min(1000);
-        let n = body.chars().count();
-        if n >= w {
-            out.push_str(&body);
-        } else if flags.contains('-') {
-            out.push_str(&body);
-            out.push_str(&" ".repeat(w - n));
-        } else if flags.contains('0') && !matches!(conv, 's' | 'r' | 'c') {
-            let (sgn, digits) = match body.strip_prefix(['-', '+', ' ']) {
-                Some(d) => (&body[..1], d),
-                None => ("", body.as_str()),
-            };
-            out.push_str(sgn);
-            out.push_str(&"0".repeat(w - n));
-            out.push_str(digits);
-        } else {
-            out.push_str(&" ".repeat(w - n));
-            out.push_str(&body);
-        }
-    }
-    if it.next().is_some() {
-        return Err("not all arguments converted during string formatting".into());
-    }
-    Ok(out)
-}
-
-fn sign(neg: bool, flags: &str) -> String {
-    if neg {
-        "-".into()
-    } else if flags.contains('+') {
-        "+".into()
-    } else if flags.contains(' ') {
-        " ".into()
-    } else {
-        String::new()
-    }
-}
-
-fn exp_form(x: f64, prec: usize, upper: bool) -> String {
-    let s = format!("{:.*e}", prec, x.abs());
-    let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-    let e: i32 = e.parse().unwrap_or(0);
-    format!(
-        "{m}{}{}{:02}",
-        if upper { 'E' } else { 'e' },
-        if e < 0 { '-' } else { '+' },
-        e.abs()
-    )
-}
-
-fn format_float(x: f64, conv: char, prec: usize, flags: &str) -> String {
-    if !x.is_finite() {
-        let s = if x.is_nan() {
-            "nan"
-        } else if x > 0.0 {
-            "inf"
-        } else {
-            "-inf"
-        };
-        let s = if conv.is_ascii_uppercase() {
-            s.to_uppercase()
-        } else {
-            s.to_string()
-        };
-        return if x.is_nan() || x > 0.0 {
-            sign(false, flags) + &s
-        } else {
-            s
-        };
-    }
-    let neg = x.is_sign_negative() && x != 0.0 || (x == 0.0 && x.is_sign_negative());
-    let body = match conv {
-        'f' | 'F' => format!("{:.*}", prec, x.abs()),
-        'e' | 'E' => exp_form(x, prec, conv == 'E'),
-        _ => {
-            // %g: exponent form when exp < -4 or exp >= precision; trailing zeros removed.
-            let p = prec.max(1);
-            let e = if x == 0.0 {
-                0
-            } else {
-                let s = format!("{:.*e}", p - 1, x.abs());
-                s.split_once('e')
-                    .and_then(|(_, e)| e.parse::<i32>().ok())
-                    .unwrap_or(0)
-            };
-            let mut s = if e < -4 || e >= p as i32 {
-                exp_form(x, p - 1, conv == 'G')
-            } else {
-                format!("{:.*}", (p as i32 - 1 - e).max(0) as usize, x.abs())
-            };
-            if !flags.contains('#') {
-                let (m, rest) = match s.find(['e', 'E']) {
-                    Some(i) => (s[..i].to_string(), s[i..].to_string()),
-                    None => (s.clone(), String::new()),
-                };
-                let m = if m.contains('.') {
-                    m.trim_end_matches('0').trim_end_matches('.').to_string()
-                } else {
-                    m
-                };
-                s = m + &rest;
-            }
-            s
-        }
-    };
-    sign(neg, flags) + &body
 }
 
 #[cfg(test)]
