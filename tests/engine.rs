@@ -235,9 +235,10 @@ fn halving_the_step_changes_the_transmitted_force_by_less_than_1_percent() {
     };
     let (a, b) = (figures(0.00025), figures(0.000125));
     let (e1, e2) = ((a.0 / b.0 - 1.0).abs(), (a.1 / b.1 - 1.0).abs());
-    // Measured: 0.01 % and 0.1 %.
+    // The issue asks < 1 %; over these 3 s halving moves them by 2.5e-4 and 3.4e-4: asserted
+    // at 1e-3 so that a loss of convergence shows.
     assert!(
-        e1 < 0.01 && e2 < 0.01,
+        e1 < 1e-3 && e2 < 1e-3,
         "F_T rms {e1:.2e}, above 30 Hz {e2:.2e}"
     );
 }
