@@ -494,6 +494,22 @@ pub(super) fn equilibrium<'m>(
     })
 }
 
+/// A = [0 I; −M⁻¹K −M⁻¹C] for x = [δz; ż].
+pub(super) fn state_matrix(
+    minv: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+) -> DMatrix<f64> {
+    let m = k.nrows();
+    let mut a = DMatrix::zeros(2 * m, 2 * m);
+    for i in 0..m {
+        a[(i, m + i)] = 1.0;
+    }
+    a.view_mut((m, 0), (m, m)).copy_from(&(-minv * k));
+    a.view_mut((m, m), (m, m)).copy_from(&(-minv * c));
+    a
+}
+
 /// Step of the central differences in the coordinates (m or rad).
 const H: f64 = 1e-6;
 /// Step of the central differences in the rates (m/s or rad/s).
@@ -559,14 +575,9 @@ pub fn linearize(model: &Model, env: &Environment, spec: &LinearizeSpec) -> Resu
         }
     }
     let nx = 2 * m;
-    let mut a = DMatrix::zeros(nx, nx);
+    let a = state_matrix(&minv, &k, &c);
     let mut b = DMatrix::zeros(nx, ni);
     let mut b_rate = DMatrix::zeros(nx, ni);
-    for i in 0..m {
-        a[(i, m + i)] = 1.0;
-    }
-    a.view_mut((m, 0), (m, m)).copy_from(&(-&minv * &k));
-    a.view_mut((m, m), (m, m)).copy_from(&(-&minv * &c));
     b.view_mut((m, 0), (m, ni)).copy_from(&(&minv * &bq));
     b_rate
         .view_mut((m, 0), (m, ni))

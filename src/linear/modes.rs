@@ -15,7 +15,7 @@
 //!   M_b = diag(m I₃, I) (I about the centre of mass in link axes), ke_j = u_j (M_b u)_j / uᵀM_b u;
 //!   the six sum to 1 (a single ke_j may be slightly negative where I has products of inertia).
 
-use super::build::{equilibrium, Equilibrium};
+use super::build::{equilibrium, state_matrix, Equilibrium};
 use super::LinearizeSpec;
 use crate::elements::Environment;
 use crate::error::{Error, Result};
@@ -102,13 +102,7 @@ pub fn modes(
         }
     }
     // Damped eigenvalues.
-    let minv = chol.inverse();
-    let mut a = DMatrix::zeros(2 * m, 2 * m);
-    for i in 0..m {
-        a[(i, m + i)] = 1.0;
-    }
-    a.view_mut((m, 0), (m, m)).copy_from(&(-&minv * &k));
-    a.view_mut((m, m), (m, m)).copy_from(&(-&minv * &c));
+    let a = state_matrix(&chol.inverse(), &k, &c);
     let lambdas: Vec<(f64, f64)> = a
         .complex_eigenvalues()
         .iter()

@@ -2,7 +2,6 @@
 
 use super::{InputSection, Scene};
 use crate::elements::tyre::{mf52, vertical};
-use crate::elements::Environment;
 use crate::error::Result;
 use crate::model::ElementKind;
 use crate::road::Surface;
@@ -338,14 +337,8 @@ impl Scene {
                 }
             }
         }
-        let environment = match &self.spec.road {
-            Some(r) => Environment {
-                road: r
-                    .surface(&self.dir)
-                    .map_err(|e| self.err("road", e.to_string()))?,
-            },
-            None => Environment::default(),
-        };
+        // The surface built once for the inputs' road signals and the tyres.
+        let environment = crate::elements::Environment { road: road.clone() };
         let sim = Simulation::with_setup(
             self.model.clone(),
             settings,

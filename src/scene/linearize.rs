@@ -12,11 +12,14 @@ use crate::model::{ElementKind, JointKind};
 use crate::mounts::with_equivalent_mounts;
 use nalgebra::{Point3, Vector3};
 
+/// The scene's road surface, shared.
+type Road = std::sync::Arc<dyn crate::road::Surface>;
+
 impl Scene {
     /// Linearises the scene; `inputs` and `outputs` select by name (all when empty).
     pub fn linearize(&self, inputs: &[String], outputs: &[String]) -> Result<LinearModel> {
         let m = &self.model;
-        let mut driven = Vec::new();
+        let (driven, road) = self.driven_joints()?;
         let mut ins: Vec<(String, LinearInput)> = Vec::new();
         for (i, e) in m.elements.iter().enumerate() {
             if matches!(e.kind, ElementKind::SemiActiveDamper(_)) {
@@ -27,10 +30,8 @@ impl Scene {
         for (i, inp) in self.spec.inputs.iter().enumerate() {
             let key = format!("inputs[{i}]");
             match inp {
-                InputSection::JointMotion { joint, signal } => {
+                InputSection::JointMotion { joint, .. } => {
                     let j = self.joint(&key, joint)?;
-                    let q0 = self.signal(&key, signal, &self.road()?)?.value(0.0);
-                    driven.push((j, q0));
                     let unit = if m.joints[j].kind == JointKind::Prismatic {
                         "m"
                     } else {
@@ -85,14 +86,9 @@ impl Scene {
                         },
                     ));
                 }
-                // The root is the ground of the linear model, held at its t = 0 pose.
-                InputSection::BodyMotion { .. } => {}
-                InputSection::JointServo { .. } => {
-                    return Err(self.err(
-                        &key,
-                        "joint_servo inputs are not linearised yet (a servo is Rapier's joint motor, not a model force)",
-                    ))
-                }
+                // The root is the ground of the linear model, held at its t = 0 pose; servos
+                // are refused by driven_joints.
+                InputSection::BodyMotion { .. } | InputSection::JointServo { .. } => {}
             }
         }
         if !inputs.is_empty() {
@@ -161,7 +157,7 @@ impl Scene {
             }
             outs.retain(|(n, _)| outputs.contains(n));
         }
-        let env = self.environment()?;
+        let env = Environment { road };
         let mut lin = linearize(
             m,
             &env,
@@ -182,16 +178,28 @@ impl Scene {
         Ok(lin)
     }
 
-    /// The road the elements see (flat without a `[road]`).
-    fn environment(&self) -> Result<Environment> {
-        Ok(match &self.spec.road {
-            Some(r) => Environment {
-                road: r
-                    .surface(&self.dir)
-                    .map_err(|e| self.err("road", e.to_string()))?,
-            },
-            None => Environment::default(),
-        })
+    /// The driven joints at their t = 0 values and the scene's road (built once); refuses the
+    /// inputs the linearisation cannot hold (joint servos).
+    fn driven_joints(&self) -> Result<(Vec<(usize, f64)>, Road)> {
+        let road = self.road()?;
+        let mut driven = Vec::new();
+        for (i, inp) in self.spec.inputs.iter().enumerate() {
+            let key = format!("inputs[{i}]");
+            match inp {
+                InputSection::JointMotion { joint, signal } => {
+                    let j = self.joint(&key, joint)?;
+                    driven.push((j, self.signal(&key, signal, &road)?.value(0.0)));
+                }
+                InputSection::JointServo { .. } => {
+                    return Err(self.err(
+                        &key,
+                        "joint_servo inputs are not linearised yet (a servo is Rapier's joint motor, not a model force)",
+                    ))
+                }
+                _ => {}
+            }
+        }
+        Ok((driven, road))
     }
 
     /// The scene's normal modes about its static equilibrium with the kinetic-energy fractions
@@ -208,27 +216,11 @@ impl Scene {
                 return Err(self.err(flag, format!("{v} must be a positive number")));
             }
         }
-        let mut driven = Vec::new();
-        for (i, inp) in self.spec.inputs.iter().enumerate() {
-            let key = format!("inputs[{i}]");
-            match inp {
-                InputSection::JointMotion { joint, signal } => {
-                    let j = self.joint(&key, joint)?;
-                    driven.push((j, self.signal(&key, signal, &self.road()?)?.value(0.0)));
-                }
-                InputSection::JointServo { .. } => {
-                    return Err(self.err(
-                        &key,
-                        "joint_servo inputs are not linearised yet (a servo is Rapier's joint motor, not a model force)",
-                    ))
-                }
-                _ => {}
-            }
-        }
+        let (driven, road) = self.driven_joints()?;
         let model = with_equivalent_mounts(&self.model, mount_freq_hz, mount_amp_m)?;
         modes(
             &model,
-            &self.environment()?,
+            &Environment { road },
             &LinearizeSpec {
                 gravity: self.spec.solver.gravity_m_s2,
                 driven,

@@ -2,7 +2,8 @@
 //! columns over a window, and of vector magnitudes (the engine study's table, thesis §3.4).
 
 use super::Scene;
-use crate::analysis::metrics::{band_pass, rms};
+use crate::analysis::metrics::band_pass;
+use crate::analysis::stats::column_stats;
 use crate::error::Result;
 use crate::sim::probes::Recorder;
 use serde::Serialize;
@@ -49,26 +50,19 @@ fn dominant_hz(x: &[f64], dt: f64) -> f64 {
     }
 }
 
-/// The statistics of the deviations `d` (already centred).
-fn of_deviations(d: impl Iterator<Item = f64> + Clone, mean: f64) -> Statistic {
-    let (mut s2, mut mx, mut n) = (0.0, 0.0f64, 0usize);
-    for v in d {
-        s2 += v * v;
-        mx = mx.max(v.abs());
-        n += 1;
-    }
+/// The figures of `w`'s deviation from its mean (no band, no dominant frequency).
+fn deviation_stats(w: &[f64]) -> Statistic {
+    let m = column_stats(w).mean;
+    let d: Vec<f64> = w.iter().map(|v| v - m).collect();
+    let cs = column_stats(&d);
     Statistic {
-        rms: (s2 / n.max(1) as f64).sqrt(),
-        max: mx,
-        mean,
+        rms: cs.rms,
+        max: cs.max_abs,
+        mean: m,
         dominant_hz: 0.0,
         rms_above: None,
         max_above: None,
     }
-}
-
-fn mean(x: &[f64]) -> f64 {
-    x.iter().sum::<f64>() / x.len().max(1) as f64
 }
 
 impl Scene {
@@ -137,12 +131,12 @@ impl Scene {
         for (i, col) in c.columns.iter().enumerate() {
             let x = self.column_of(rec, &format!("statistics.columns[{i}]"), col)?;
             let w = &x[first..];
-            let m = mean(w);
-            let mut st = of_deviations(w.iter().map(|v| v - m), m);
+            let mut st = deviation_stats(w);
             st.dominant_hz = dominant_hz(w, dt);
             if let Some(h) = high(w) {
-                st.rms_above = Some(rms(&h));
-                st.max_above = Some(h.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+                let cs = column_stats(&h);
+                st.rms_above = Some(cs.rms);
+                st.max_above = Some(cs.max_abs);
             }
             out.push((col.clone(), st));
         }
@@ -164,29 +158,27 @@ impl Scene {
             let mut highs = Vec::new();
             for ax in ["x", "y", "z"] {
                 let x = self.column_of(rec, &key, &format!("{name}_{ax}_{unit}"))?;
-                let w = x[first..].to_vec();
-                let m = mean(&w);
-                highs.extend(high(&w));
-                comps.push(w.into_iter().map(|v| v - m).collect::<Vec<f64>>());
+                let w = &x[first..];
+                let m = column_stats(w).mean;
+                highs.extend(high(w));
+                comps.push(w.iter().map(|v| v - m).collect::<Vec<f64>>());
             }
             let length = |c: &[Vec<f64>]| -> Vec<f64> {
                 (0..c[0].len())
                     .map(|k| (c[0][k].powi(2) + c[1][k].powi(2) + c[2][k].powi(2)).sqrt())
                     .collect()
             };
-            let mag = length(&comps);
-            let above = (highs.len() == 3).then(|| length(&highs));
             // The magnitude of the deviation vector: its r.m.s. is √(Σ rms²), its max the
             // largest length; `mean` is that of the magnitude.
+            let mag = column_stats(&length(&comps));
+            let above = (highs.len() == 3).then(|| column_stats(&length(&highs)));
             let st = Statistic {
-                rms: (mag.iter().map(|v| v * v).sum::<f64>() / mag.len().max(1) as f64).sqrt(),
-                max: mag.iter().fold(0.0f64, |a, &v| a.max(v)),
-                mean: mean(&mag),
+                rms: mag.rms,
+                max: mag.max_abs,
+                mean: mag.mean,
                 dominant_hz: 0.0,
-                rms_above: above.as_ref().map(|h| rms(h)),
-                max_above: above
-                    .as_ref()
-                    .map(|h| h.iter().fold(0.0f64, |a, &v| a.max(v))),
+                rms_above: above.as_ref().map(|h| h.rms),
+                max_above: above.as_ref().map(|h| h.max_abs),
             };
             out.push((format!("{name}_{unit}"), st));
         }
@@ -200,12 +192,13 @@ mod tests {
 
     #[test]
     fn deviations_give_rms_and_max() {
-        // A sine of amplitude 2 sampled over whole periods: r.m.s. √2, max 2.
+        // A sine of amplitude 2 about 5, sampled over whole periods: r.m.s. √2, max 2, mean 5.
         let x: Vec<f64> = (0..400)
-            .map(|i| 2.0 * (std::f64::consts::TAU * i as f64 / 100.0).sin())
+            .map(|i| 5.0 + 2.0 * (std::f64::consts::TAU * i as f64 / 100.0).sin())
             .collect();
-        let s = of_deviations(x.iter().copied(), 0.0);
+        let s = deviation_stats(&x);
         assert!((s.rms - 2f64.sqrt()).abs() < 1e-12);
         assert!((s.max - 2.0).abs() < 1e-12);
+        assert!((s.mean - 5.0).abs() < 1e-12);
     }
 }
