@@ -14,6 +14,7 @@ pub mod cli;
 pub mod control;
 pub mod elements;
 pub mod error;
+pub mod handling;
 pub mod kinematics;
 pub mod linear;
 pub mod model;

@@ -199,12 +199,15 @@ fn model_check_lists_subsystems_and_refuses_a_bad_variant() {
     assert_eq!(o.status.code(), Some(0));
     let out = String::from_utf8_lossy(&o.stdout);
     for want in [
-        "subsystems/rigid_front_axle.xacro: 5 links",
+        "subsystems/rigid_front_axle.xacro: 6 links",
+        "subsystems/steering.xacro: 1 link, 8.000 kg",
+        "steering_gear [steering_gear]: joint steering_wheel -> joint pitman_arm, ratio -0.05 rad/rad",
+        "driver_hands [bushing]",
         "subsystems/semitrailer.xacro: 5 links, 31498.000 kg",
         "front_leaf_left [leaf_spring]",
         "engine_mount_front [mount]",
         "tyres_drive_left [tyre]",
-        "degrees of freedom: 72 (tree), 66",
+        "degrees of freedom: 74 (tree), 68",
     ] {
         assert!(out.contains(want), "{want} in\n{out}");
     }

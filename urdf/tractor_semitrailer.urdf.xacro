@@ -6,13 +6,16 @@
      springs. Ten Magic Formula tyres. Data and sources: subsystems/data.xacro, docs/vehicle.md.
      Arguments: front_suspension:=ifs|rigid (default ifs), semitrailer:=true|false (default
      true; without it the tractor runs solo with the kingpin load as ballast on the fifth wheel,
-     so that the axle loads stay those of the combination). -->
+     so that the axle loads stay those of the combination), hands:=true|false (default true:
+     the driver holds the steering wheel; false for handling scenes that drive the
+     `steering_wheel` joint). The steering system: subsystems/steering.xacro. -->
 <robot name="tractor_semitrailer"
        xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:drake="http://drake.mit.edu"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <xacro:arg name="front_suspension" default="ifs"/>
   <xacro:arg name="semitrailer" default="true"/>
+  <xacro:arg name="hands" default="true"/>
   <xacro:property name="ifs" value="${'$(arg front_suspension)' == 'ifs'}"/>
   <xacro:if value="${'$(arg front_suspension)' not in ('ifs', 'rigid')}">
     ${xacro.fatal('front_suspension must be ifs or rigid, not $(arg front_suspension)')}
@@ -26,6 +29,7 @@
   <xacro:include filename="subsystems/rigid_front_axle.xacro"/>
   <xacro:include filename="subsystems/drive_axle.xacro"/>
   <xacro:include filename="subsystems/semitrailer.xacro"/>
+  <xacro:include filename="subsystems/steering.xacro"/>
 
   <link name="world"/>
   <joint name="tractor_free" type="floating"><parent link="world"/><child link="frame"/></joint>
@@ -51,25 +55,31 @@
     <xacro:property name="wheel_radius" value="${z_front_wheel}"/>
     <xacro:property name="spring_k" value="${front_spring_k / ifs_motion_ratio**2}"/>
     <xacro:property name="damper_c" value="${front_axle_damping / ifs_motion_ratio**2}"/>
+    <xacro:property name="roll_k" value="${front_roll_k}"/>
     <xacro:property name="coilover_preload" value="${(m_front_sprung + m_ifs_subframe) * g / 2 / ifs_motion_ratio}"/>
-    <xacro:property name="rack_k" value="2e6"/>
-    <xacro:property name="rack_c" value="2e4"/>
     <xacro:include filename="subsystems/ifs.xacro"/>
     <xacro:ifs_front_axle parent="frame"/>
+    <!-- The rack moves steering_arm_x (the arm's lever behind the kingpin) per radian of steer. -->
+    <xacro:steering_column parent="frame" output="rack" ratio="${steering_arm_x / steering_ratio}" hands="$(arg hands)"/>
     <xacro:tyre name="tyre_front_left" link="wheel_left"/>
     <xacro:tyre name="tyre_front_right" link="wheel_right"/>
+    <xacro:brake name="brake_front_left" joint="wheel_left_spin" gain="${brake_gain_front}" circuit="tractor"/>
+    <xacro:brake name="brake_front_right" joint="wheel_right_spin" gain="${brake_gain_front}" circuit="tractor"/>
   </xacro:if>
   <xacro:unless value="${ifs}">
     <xacro:rigid_front_axle/>
+    <xacro:steering_column parent="frame" output="pitman_arm" ratio="${-rigid_steering_arm_lever / pitman_arm_length / steering_ratio}" hands="$(arg hands)"/>
   </xacro:unless>
 
   <xacro:drive_axle/>
-  <xacro:fifth_wheel/>
+  <xacro:fifth_wheel pitch="$(arg semitrailer)"/>
   <xacro:if value="$(arg semitrailer)">
     <xacro:semitrailer/>
   </xacro:if>
   <xacro:unless value="$(arg semitrailer)">
-    <!-- Solo: the kingpin load as ballast on the fifth wheel. -->
+    <!-- Solo: the kingpin load as ballast on the fifth wheel, which is then welded to the
+         frame (on the free pitch joint the ballast was an inverted pendulum: the solo
+         tractor pitched up at about 2 s and oscillated). -->
     <link name="ballast">
       <xacro:inertial m="${m_kingpin}" cx="0" cy="0" cz="0.3" ixx="${m_kingpin/2}" iyy="${m_kingpin/2}" izz="${m_kingpin/2}"/>
       <visual><origin xyz="0 0 0.3"/><geometry><box size="1 1 0.6"/></geometry></visual>

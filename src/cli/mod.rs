@@ -8,6 +8,7 @@ mod comfort;
 mod compare;
 mod compare_stats;
 mod control;
+mod handling;
 mod linearize;
 pub mod load_args;
 mod model;
@@ -83,6 +84,13 @@ pub enum Command {
     /// CSV `mode, freq_hz, damping_ratio, ke_x … ke_rz`, ascending frequency, with the
     /// kinetic-energy fractions of one body (the engine-mount decoupling table).
     Modes(linearize::ModesArgs),
+    /// Handling analyses: the steering frequency response (yaw-rate gain and time delay, the
+    /// thesis's Figure 27) and the ramp-steer understeer test, beside the linear bicycle model.
+    Handling {
+        /// Handling tool.
+        #[command(subcommand)]
+        tool: handling::HandlingTool,
+    },
     /// Tyre property files (.tir): steady-state Magic Formula curves.
     Tyre {
         /// Tyre tool.
@@ -139,6 +147,7 @@ pub fn dispatch(cli: Cli) -> Result<()> {
         Command::Psd(a) => comfort::psd(&a),
         Command::Mount { tool } => mount::run(&tool),
         Command::Tyre { tool } => tyre::run(&tool),
+        Command::Handling { tool } => handling::run(&tool),
         Command::Linearize(a) => linearize::run(&a),
         Command::Modes(a) => linearize::modes(&a),
         Command::Sweep(a) => sweep::run(&a),

@@ -207,6 +207,31 @@ pub fn report(m: &Model) -> String {
                 );
                 continue;
             }
+            if let crate::model::ElementKind::JointCoupling {
+                input,
+                output,
+                ratio,
+                stiffness,
+                assist,
+                output_prismatic,
+                ..
+            } = &e.kind
+            {
+                let _ =
+                    writeln!(
+                    s,
+                    "  {} [{}]: joint {} -> joint {}, ratio {} {}, stiffness {} N m/rad, assist {}",
+                    e.name,
+                    e.kind.tag(),
+                    m.joints[*input].name,
+                    m.joints[*output].name,
+                    ratio,
+                    if *output_prismatic { "m/rad" } else { "rad/rad" },
+                    stiffness,
+                    assist
+                );
+                continue;
+            }
             let _ = writeln!(
                 s,
                 "  {} [{}]: {} @ ({}) -- {} @ ({})",

@@ -12,7 +12,9 @@
 //! [`instantiate`].
 
 mod actuator;
+mod brake;
 mod bushing;
+mod joint_coupling;
 mod leaf_spring;
 pub mod mount;
 pub mod passivity;
@@ -21,7 +23,9 @@ mod spring_damper;
 pub mod tyre;
 
 pub use actuator::Actuator;
+pub use brake::Brake;
 pub use bushing::Bushing;
+pub use joint_coupling::JointCoupling;
 pub use leaf_spring::LeafSpring;
 pub use semi_active_damper::SemiActiveDamper;
 pub use spring_damper::SpringDamper;
@@ -92,6 +96,18 @@ pub trait ForceElement: Send {
     fn set_command(&mut self, _u: f64) -> bool {
         false
     }
+    /// Elements that act on joint coordinates (a steering gear between the column and the
+    /// rack): the generalised forces on the input and output joints from their coordinates and
+    /// rates `(q, q̇)`, advancing internal state by `dt` as [`ForceElement::evaluate`] does;
+    /// `None` for elements between two attachment frames (the default).
+    fn evaluate_joints(
+        &mut self,
+        _input: (f64, f64),
+        _output: (f64, f64),
+        _dt: f64,
+    ) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 /// What elements may need from the world around them besides their two attachments.
@@ -155,6 +171,23 @@ pub fn instantiate(
             d,
             (design.1.translation.vector - design.0.translation.vector).norm(),
         )),
+        ElementKind::JointCoupling {
+            ratio,
+            stiffness,
+            damping,
+            assist,
+            output_prismatic,
+            ..
+        } => Box::new(JointCoupling::new(
+            *ratio,
+            *stiffness,
+            *damping,
+            *assist,
+            *output_prismatic,
+        )),
+        ElementKind::Brake {
+            gain, max_torque, ..
+        } => Box::new(Brake::new(*gain, *max_torque)),
         ElementKind::Tyre(t) => Box::new(Tyre::new(
             t,
             env.road.clone(),

@@ -176,6 +176,23 @@ impl<'m> Reducer<'m> {
         }
     }
 
+    /// The coordinate and rate of one-DoF joint `j` at solver rates `qd`.
+    pub(super) fn joint_state(&self, f: &Frames, j: usize, qd: &DVector<f64>) -> (f64, f64) {
+        let jt = &self.model.joints[j];
+        let q =
+            crate::model::forward::joint_coordinates(jt, &f.link[jt.parent], &f.link[jt.child])[0];
+        let axis = f.joint[j].rotation * jt.axis;
+        let rel = if jt.kind == JointKind::Prismatic {
+            let x = f.link[jt.child].translation.vector;
+            self.solver.linear_jacobian(f, jt.child, &x)
+                - self.solver.linear_jacobian(f, jt.parent, &x)
+        } else {
+            self.solver.angular_jacobian(f, jt.child) - self.solver.angular_jacobian(f, jt.parent)
+        };
+        let v = rel * qd;
+        (q, axis.dot(&Vector3::new(v[0], v[1], v[2])))
+    }
+
     /// Generalised forces Q (n) at the current configuration, rates `qd` and inputs `u`.
     pub fn forces(&mut self, qd: &DVector<f64>, inputs: &[(LinearInput, f64)]) -> DVector<f64> {
         let f = self.solver.frames();
@@ -201,6 +218,25 @@ impl<'m> Reducer<'m> {
         for (e, spec) in self.model.elements.iter().enumerate() {
             if matches!(spec.kind, ElementKind::SemiActiveDamper(_)) {
                 continue; // its command input is the whole force (below)
+            }
+            if let ElementKind::JointCoupling { input, output, .. } = spec.kind {
+                let si = self.joint_state(&f, input, qd);
+                let so = self.joint_state(&f, output, qd);
+                if let Some((ei, eo)) = self.elements[e].evaluate_joints(si, so, 0.0) {
+                    for (j, effort) in [(input, ei), (output, eo)] {
+                        let jt = &self.model.joints[j];
+                        let axis = f.joint[j].rotation * jt.axis * effort;
+                        let at = f.link[jt.child].translation.vector;
+                        let (force, torque) = if jt.kind == JointKind::Prismatic {
+                            (axis, Vector3::zeros())
+                        } else {
+                            (Vector3::zeros(), axis)
+                        };
+                        add(&mut q, jt.child, &at, &force, &torque, &self.solver);
+                        add(&mut q, jt.parent, &at, &(-force), &(-torque), &self.solver);
+                    }
+                }
+                continue;
             }
             let sa = self.attachment(&f, spec.a.link, &spec.a.pose, qd);
             let sb = self.attachment(&f, spec.b.link, &spec.b.pose, qd);

@@ -142,6 +142,14 @@ fn element_row(
                 angvel: Vector3::new(w[0], w[1], w[2]),
             }
         };
+        if let ElementKind::JointCoupling { input, output, .. } = spec.kind {
+            let (si, so) = (
+                red.joint_state(&f, input, qd),
+                red.joint_state(&f, output, qd),
+            );
+            red.elements[e].evaluate_joints(si, so, 0.0);
+            return red.elements[e].outputs().get(ch).copied().unwrap_or(0.0);
+        }
         let (sa, sb) = (st(spec.a.link, &spec.a.pose), st(spec.b.link, &spec.b.pose));
         red.elements[e].evaluate(&sa, &sb, 0.0);
         red.elements[e].outputs().get(ch).copied().unwrap_or(0.0)

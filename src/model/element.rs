@@ -75,6 +75,43 @@ pub enum ElementKind {
     /// A damper whose force a controller commands, within its passivity set (Eq. 13).
     /// `truckdyn:semi_active_damper`.
     SemiActiveDamper(SemiActiveSpec),
+    /// A torsion spring between the coordinates of two one-DoF joints through a gear of ratio
+    /// ρ, with an optional power assist A: T = k (q_in − q_out/ρ) + c (q̇_in − q̇_out/ρ), −T on
+    /// the input joint, (1 + A) T/ρ on the output. `truckdyn:steering_gear` (input the
+    /// steering column, output the rack or the pitman shaft; k and c the torsion bar) and
+    /// `truckdyn:joint_coupling` (no assist; e.g. an IFS anti-roll bar between the two lower
+    /// arms' pivots with ρ = −1). A and B are the two joints' child links.
+    JointCoupling {
+        /// The input joint (revolute or continuous; the steering column).
+        input: usize,
+        /// The output joint (prismatic rack, revolute pitman shaft or arm).
+        output: usize,
+        /// ρ: output coordinate per input radian, m/rad or rad/rad.
+        ratio: f64,
+        /// Spring stiffness on the input's side, N m/rad.
+        stiffness: f64,
+        /// Damping on the input's side, N m s/rad.
+        damping: f64,
+        /// Power-assist gain (0: manual steering).
+        assist: f64,
+        /// Whether the output joint is prismatic.
+        output_prismatic: bool,
+        /// Declared as `truckdyn:steering_gear` (else `truckdyn:joint_coupling`).
+        steering: bool,
+    },
+    /// A friction brake on a spin joint: torque capacity min(gain · p, max_torque) for the
+    /// pressure p (bar) of its circuit. `truckdyn:brake`; A and B are the joint's parent and
+    /// child links.
+    Brake {
+        /// The spin joint.
+        joint: usize,
+        /// N m per bar.
+        gain: f64,
+        /// Largest torque, N m.
+        max_torque: f64,
+        /// The brake circuit `brake_pressure` inputs address.
+        circuit: String,
+    },
 }
 
 /// A multi-leaf spring: vertical (frame A's z) force with interleaf friction — the force
@@ -159,6 +196,9 @@ impl ElementKind {
             ElementKind::Tyre(_) => "tyre",
             ElementKind::LeafSpring(_) => "leaf_spring",
             ElementKind::SemiActiveDamper(_) => "semi_active_damper",
+            ElementKind::JointCoupling { steering: true, .. } => "steering_gear",
+            ElementKind::JointCoupling { .. } => "joint_coupling",
+            ElementKind::Brake { .. } => "brake",
         }
     }
 }

@@ -141,6 +141,104 @@ impl Scene {
         Ok(mf52::rolling_radius(&p.c, p.vertical_stiffness(), rho, 0.0))
     }
 
+    /// The `[driver]` section as the world's path-following driver.
+    fn path_driver(&self) -> Result<Option<crate::sim::driver::PursuitDriver>> {
+        let Some(d) = &self.spec.driver else {
+            return Ok(None);
+        };
+        let key = "driver";
+        let joint = self.joint("driver.joint", &d.joint)?;
+        if !matches!(
+            self.model.joints[joint].kind,
+            crate::model::JointKind::Revolute | crate::model::JointKind::Continuous
+        ) {
+            return Err(self.err(
+                "driver.joint",
+                format!("\"{}\" is not a revolute joint", d.joint),
+            ));
+        }
+        let body = self.link("driver.body", &d.body)?;
+        for (name, v) in [
+            ("preview_s", d.preview_s),
+            ("min_preview_m", d.min_preview_m),
+            ("wheelbase_m", d.wheelbase_m),
+            ("max_deg", d.max_deg),
+            ("servo_n_m_rad", d.servo_n_m_rad),
+            ("sample_s", d.sample_s),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(self.err(format!("{key}.{name}"), format!("{v} must be positive")));
+            }
+        }
+        if !(d.steering_ratio.is_finite() && d.steering_ratio != 0.0) {
+            return Err(self.err(
+                "driver.steering_ratio",
+                format!("{} must be finite and not 0", d.steering_ratio),
+            ));
+        }
+        if !(d.servo_n_m_s_rad >= 0.0
+            && d.reference_m.is_finite()
+            && d.understeer_rad_m_s2.is_finite())
+        {
+            return Err(self.err(
+                key,
+                "servo_n_m_s_rad must not be negative; reference_m and understeer_rad_m_s2 finite",
+            ));
+        }
+        let dt = self.spec.solver.dt_s;
+        let every = (d.sample_s / dt).round();
+        if (every * dt - d.sample_s).abs() > 1e-9 * d.sample_s.max(1.0) || every < 1.0 {
+            return Err(self.err(
+                "driver.sample_s",
+                format!("{} must be a multiple of solver.dt_s = {dt}", d.sample_s),
+            ));
+        }
+        let path: Box<dyn crate::sim::driver::Path> = match d.path {
+            super::file::PathSection::LaneChange {
+                start_m,
+                offset_m,
+                transition_m,
+                hold_m,
+                double,
+            } => {
+                if !(transition_m > 0.0
+                    && hold_m >= 0.0
+                    && start_m.is_finite()
+                    && offset_m.is_finite())
+                {
+                    return Err(self.err(
+                        "driver.path",
+                        "a lane change needs a positive transition_m, hold_m ≥ 0 and finite start_m, offset_m",
+                    ));
+                }
+                Box::new(crate::sim::driver::LaneChange {
+                    start_m,
+                    offset_m,
+                    transition_m,
+                    hold_m,
+                    double,
+                })
+            }
+        };
+        Ok(Some(crate::sim::driver::PursuitDriver {
+            params: crate::sim::driver::PursuitParams {
+                joint,
+                body,
+                reference_m: d.reference_m,
+                preview_s: d.preview_s,
+                min_preview_m: d.min_preview_m,
+                wheelbase_m: d.wheelbase_m,
+                understeer_rad_m_s2: d.understeer_rad_m_s2,
+                steering_ratio: d.steering_ratio,
+                max_rad: d.max_deg.to_radians(),
+                servo: (d.servo_n_m_rad, d.servo_n_m_s_rad),
+                every: every as u64,
+            },
+            path,
+            command_rad: 0.0,
+        }))
+    }
+
     /// Builds the simulation with its controllers and its probes.
     pub fn build(&self) -> Result<(Simulation, Vec<Probe>)> {
         self.build_with(Some(None))
@@ -245,12 +343,14 @@ impl Scene {
                 })
             }
         };
+        let driver = self.path_driver()?;
         let road = self.road()?;
         let mut drivers = Vec::new();
         let mut loads = Vec::new();
         let mut torques = Vec::new();
         let mut link_torques = Vec::new();
         let mut servos = Vec::new();
+        let mut brakes = Vec::new();
         let mut root_motion = None;
         for (i, inp) in self.spec.inputs.iter().enumerate() {
             let key = format!("inputs[{i}]");
@@ -321,6 +421,38 @@ impl Scene {
                         damping: *damping,
                     });
                 }
+                InputSection::BrakePressure { signal, circuits } => {
+                    let signal = self.signal(&key, signal, &road)?;
+                    let elements: Vec<usize> = self
+                        .model
+                        .elements
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, e)| match &e.kind {
+                            ElementKind::Brake { circuit, .. } => circuits
+                                .as_ref()
+                                .is_none_or(|cs| cs.iter().any(|c| c == circuit)),
+                            _ => false,
+                        })
+                        .map(|(i, _)| i)
+                        .collect();
+                    if elements.is_empty() {
+                        return Err(self.err(
+                            &key,
+                            match circuits {
+                                Some(c) => format!(
+                                    "no truckdyn:brake of circuit {} in the model",
+                                    c.join(", ")
+                                ),
+                                None => "the model has no truckdyn:brake".to_string(),
+                            },
+                        ));
+                    }
+                    brakes.push(crate::sim::BrakeInput {
+                        elements,
+                        pressure: Box::new(move |t| signal.value(t)),
+                    });
+                }
                 InputSection::BodyMotion {
                     file,
                     prefix,
@@ -348,6 +480,8 @@ impl Scene {
                 torques,
                 link_torques,
                 servos,
+                brakes,
+                driver,
                 root_motion,
                 initial,
                 environment,

@@ -49,6 +49,93 @@ pub struct SceneFile {
     pub frf: Option<FrfSection>,
     /// `[statistics]`.
     pub statistics: Option<StatisticsSection>,
+    /// A closed-loop path-following driver on the steering wheel.
+    pub driver: Option<DriverSection>,
+}
+
+/// `[driver]`: pure pursuit on a preview point (sim::driver::PursuitDriver).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriverSection {
+    /// The steering-wheel joint (default `steering_wheel`).
+    #[serde(default = "default_steering_joint")]
+    pub joint: String,
+    /// The vehicle body link (default `frame`).
+    #[serde(default = "default_body")]
+    pub body: String,
+    /// The reference point ahead of the body frame's origin, m (e.g. −wheelbase: the drive
+    /// axle).
+    #[serde(default)]
+    pub reference_m: f64,
+    /// Preview time, s.
+    pub preview_s: f64,
+    /// Shortest preview distance, m.
+    #[serde(default = "default_min_preview")]
+    pub min_preview_m: f64,
+    /// Wheelbase of the kinematic steering law, m.
+    pub wheelbase_m: f64,
+    /// Overall steering ratio (steering-wheel per road-wheel angle).
+    pub steering_ratio: f64,
+    /// Understeer compensation, rad per m/s² of lateral acceleration.
+    #[serde(default)]
+    pub understeer_rad_m_s2: f64,
+    /// Largest steering-wheel angle, deg.
+    #[serde(default = "default_max_sw")]
+    pub max_deg: f64,
+    /// Servo stiffness, N m/rad.
+    #[serde(default = "default_servo_k")]
+    pub servo_n_m_rad: f64,
+    /// Servo damping, N m s/rad.
+    #[serde(default = "default_servo_c")]
+    pub servo_n_m_s_rad: f64,
+    /// Sample interval, s (a multiple of the step; default 0.01).
+    #[serde(default = "default_driver_sample")]
+    pub sample_s: f64,
+    /// The path.
+    pub path: PathSection,
+}
+
+/// `[driver.path]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PathSection {
+    /// A single or double lane change along world x (half-cosine transitions).
+    LaneChange {
+        /// Where the first transition starts, m (world x).
+        start_m: f64,
+        /// Lateral offset, m (positive left).
+        offset_m: f64,
+        /// Length of each transition, m.
+        transition_m: f64,
+        /// Length held at the offset, m.
+        #[serde(default)]
+        hold_m: f64,
+        /// Return to the start lane (default true).
+        #[serde(default = "yes")]
+        double: bool,
+    },
+}
+
+fn default_steering_joint() -> String {
+    "steering_wheel".into()
+}
+fn default_body() -> String {
+    "frame".into()
+}
+fn default_min_preview() -> f64 {
+    5.0
+}
+fn default_max_sw() -> f64 {
+    720.0
+}
+fn default_servo_k() -> f64 {
+    1.0e4
+}
+fn default_servo_c() -> f64 {
+    20.0
+}
+fn default_driver_sample() -> f64 {
+    0.01
 }
 
 /// `[statistics]`: r.m.s. and maximum of columns' deviations from their mean over a window,
@@ -331,6 +418,15 @@ pub enum InputSection {
         /// Damping on the joint rate.
         #[serde(default)]
         damping: f64,
+    },
+    /// The brake pressure `signal(t)` (bar) of the `truckdyn:brake` elements of some circuits
+    /// (default: every brake of the model).
+    BrakePressure {
+        /// Pressure, bar.
+        signal: Signal,
+        /// Brake circuits (the elements' `circuit` attribute).
+        #[serde(default)]
+        circuits: Option<Vec<String>>,
     },
     /// The model's root link follows a recorded rigid motion (a `pose` probe's columns
     /// `PREFIX_x_m … PREFIX_qz` against `t_s` in a CSV file, e.g. the tractor frame of a ride

@@ -106,7 +106,8 @@ impl Scene {
                 | super::file::InputSection::JointTorque { signal, .. }
                 | super::file::InputSection::Force { signal, .. }
                 | super::file::InputSection::Torque { signal, .. }
-                | super::file::InputSection::JointServo { signal, .. } => signal,
+                | super::file::InputSection::JointServo { signal, .. }
+                | super::file::InputSection::BrakePressure { signal, .. } => signal,
                 super::file::InputSection::BodyMotion { .. } => return Err(self.err(
                     "frf.input",
                     "a recorded body motion is not a reference signal: use a chirp (sine sweep)",

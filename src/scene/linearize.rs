@@ -88,7 +88,9 @@ impl Scene {
                 }
                 // The root is the ground of the linear model, held at its t = 0 pose; servos
                 // are refused by driven_joints.
-                InputSection::BodyMotion { .. } | InputSection::JointServo { .. } => {}
+                InputSection::BodyMotion { .. }
+                | InputSection::JointServo { .. }
+                | InputSection::BrakePressure { .. } => {}
             }
         }
         if !inputs.is_empty() {

@@ -119,6 +119,14 @@ pub struct JointServo {
     pub damping: f64,
 }
 
+/// A brake pressure (bar) as a function of time, commanded to some brake elements (a circuit).
+pub struct BrakeInput {
+    /// The brake elements.
+    pub elements: Vec<usize>,
+    /// Pressure, bar.
+    pub pressure: Box<dyn Fn(f64) -> f64 + Send>,
+}
+
 /// Initial coordinate and rate of a one-DoF joint.
 #[derive(Debug, Clone, Copy)]
 pub struct InitialJoint {
@@ -181,6 +189,10 @@ pub struct Setup {
     pub link_torques: Vec<LinkTorque>,
     /// Compliant servos on joints.
     pub servos: Vec<JointServo>,
+    /// Brake pressures.
+    pub brakes: Vec<BrakeInput>,
+    /// A closed-loop path-following driver on the steering wheel.
+    pub driver: Option<super::driver::PursuitDriver>,
     /// A recorded motion of the root link (then a kinematic body instead of the fixed ground).
     pub root_motion: Option<RootMotion>,
     /// Initial joint coordinates and rates.

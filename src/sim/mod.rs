@@ -3,6 +3,7 @@
 mod build;
 pub mod control;
 pub mod convert;
+pub mod driver;
 mod inputs;
 mod measure;
 pub mod probes;
@@ -14,7 +15,7 @@ mod timings;
 pub mod world;
 
 pub use inputs::{
-    Driver, InitialJoint, JointServo, JointTorque, LinkTorque, Load, RootMotion, Setup,
+    BrakeInput, Driver, InitialJoint, JointServo, JointTorque, LinkTorque, Load, RootMotion, Setup,
     SpeedControl,
 };
 pub use settings::{JointMode, SolverSettings};

@@ -52,6 +52,10 @@ pub(super) struct BodySnap {
     pub(super) w: Vector3<f64>,
 }
 
+/// Damping of the brakes' velocity motor, N m s/rad: a locked wheel creeps at about 1e-4 rad/s
+/// under the tyre's locked-wheel torque.
+const BRAKE_DAMPING: f64 = 1.0e8;
+
 /// A running simulation of a model in Rapier.
 pub struct Simulation {
     /// The model simulated.
@@ -86,6 +90,8 @@ pub struct Simulation {
     pub(super) torques: Vec<JointTorque>,
     pub(super) link_torques: Vec<super::inputs::LinkTorque>,
     pub(super) servos: Vec<super::inputs::JointServo>,
+    pub(super) brake_inputs: Vec<super::inputs::BrakeInput>,
+    pub(super) driver: Option<super::driver::PursuitDriver>,
     pub(super) root_motion: Option<super::inputs::RootMotion>,
     pub(super) controllers: Vec<super::control::ControlLoop>,
     pub(super) speed_control: Option<super::inputs::SpeedControl>,
@@ -131,6 +137,7 @@ impl Simulation {
     pub fn step(&mut self) -> Result<()> {
         let t0 = self.profiling.then(std::time::Instant::now);
         self.run_controllers();
+        self.run_driver();
         if let Some(t0) = t0 {
             self.timings.other_s += t0.elapsed().as_secs_f64();
         }
@@ -155,36 +162,23 @@ impl Simulation {
             let hd = self.bodies[self.link_body[root]].handle;
             self.rigid_bodies[hd].set_next_kinematic_position(pose_to_rapier(&pose));
         }
-        for sv in &self.servos {
-            let j = &self.model.joints[sv.joint];
-            let axis = if j.kind == crate::model::JointKind::Prismatic {
-                rapier3d_f64::prelude::JointAxis::LinX
-            } else {
-                rapier3d_f64::prelude::JointAxis::AngX
-            };
-            let target = (sv.target)(t_next);
-            if let Some(h) = self.tree_impulse[sv.joint] {
-                if let Some(ij) = self.impulse_joints.get_mut(h, true) {
-                    ij.data
-                        .set_motor_model(axis, rapier3d_f64::prelude::MotorModel::ForceBased)
-                        .set_motor_position(axis, target, sv.stiffness, sv.damping);
-                }
-            } else {
-                let h = self.bodies[self.link_body[j.child]].handle;
-                if let Some(id) = self.multibody_joints.rigid_body_link(h).copied() {
-                    if let Some(mb) = self.multibody_joints.get_multibody_mut(id.multibody) {
-                        if let Some(link) = mb.link_mut(id.id) {
-                            link.joint
-                                .data
-                                .set_motor_model(
-                                    axis,
-                                    rapier3d_f64::prelude::MotorModel::ForceBased,
-                                )
-                                .set_motor_position(axis, target, sv.stiffness, sv.damping);
-                        }
-                    }
-                }
+        for k in 0..self.brake_inputs.len() {
+            let p = (self.brake_inputs[k].pressure)(t_next);
+            for n in 0..self.brake_inputs[k].elements.len() {
+                let e = self.brake_inputs[k].elements[n];
+                self.elements[e].set_command(p);
             }
+        }
+        if let Some(d) = &self.driver {
+            let p = &d.params;
+            let (j, target, (k, c)) = (p.joint, d.command_rad, p.servo);
+            self.set_joint_motor(j, target, 0.0, k, c, f64::MAX);
+        }
+        for k in 0..self.servos.len() {
+            let sv = &self.servos[k];
+            let (joint, target, stiffness, damping) =
+                (sv.joint, (sv.target)(t_next), sv.stiffness, sv.damping);
+            self.set_joint_motor(joint, target, 0.0, stiffness, damping, f64::MAX);
         }
         for d in &self.drivers {
             let j = &self.model.joints[d.joint];
@@ -266,7 +260,58 @@ impl Simulation {
             self.timings.other_s += (now - *c).as_secs_f64();
             *c = now;
         }
+        let mut efforts: Vec<(usize, f64)> = Vec::new();
+        #[allow(clippy::type_complexity)]
+        let mut gears: Vec<(usize, f64, f64, f64, f64, f64, f64)> = Vec::new();
+        let mut brakes: Vec<(usize, f64)> = Vec::new();
         for (i, spec) in self.model.elements.iter().enumerate() {
+            if let crate::model::ElementKind::JointCoupling {
+                input,
+                output,
+                ratio,
+                stiffness,
+                damping,
+                assist,
+                ..
+            } = spec.kind
+            {
+                let (si, so) = (
+                    self.joint_state_at_forces(input),
+                    self.joint_state_at_forces(output),
+                );
+                if let Some((qi, qo)) = self.elements[i].evaluate_joints(si, so, dt) {
+                    if !(qi.is_finite() && qo.is_finite()) {
+                        return Err(Error::Diverged {
+                            t: self.t,
+                            what: format!(
+                                "steering gear \"{}\" returned a non-finite effort",
+                                spec.name
+                            ),
+                        });
+                    }
+                    // The column's torque explicitly; the output's (1 + A) T/ρ as Rapier's
+                    // implicit joint motor towards ρ θ (the stiff gear would make an explicit
+                    // force unstable on a light pitman arm: ω dt ≈ 5 at 1 ms).
+                    efforts.push((input, qi));
+                    let theta = self.elements[i].outputs()[2];
+                    gears.push((
+                        output,
+                        ratio * theta,
+                        ratio * si.1,
+                        assist,
+                        stiffness,
+                        damping,
+                        ratio,
+                    ));
+                }
+                continue;
+            }
+            if let crate::model::ElementKind::Brake { joint, .. } = spec.kind {
+                let s = self.joint_state_at_forces(joint);
+                self.elements[i].evaluate_joints(s, (0.0, 0.0), dt);
+                brakes.push((joint, self.elements[i].outputs()[1]));
+                continue;
+            }
             let state = |a: &Attachment| {
                 let bi = self.link_body[a.link];
                 let bs = &self.snap[bi];
@@ -311,6 +356,18 @@ impl Simulation {
                     self.timings.elements_s += spent;
                 }
             }
+        }
+        for (j, e) in efforts {
+            self.apply_joint_effort(j, e);
+        }
+        for (j, target, rate, assist, k, c, ratio) in gears {
+            let s = (1.0 + assist) / (ratio * ratio);
+            self.set_joint_motor(j, target, rate, s * k, s * c, f64::MAX);
+        }
+        // Brakes: a velocity motor towards rest, its torque limited to the capacity (Coulomb
+        // friction, implicit: exact lock-up).
+        for (j, capacity) in brakes {
+            self.set_joint_motor(j, 0.0, 0.0, 0.0, BRAKE_DAMPING, capacity);
         }
         for jt in &self.torques {
             let j = &self.model.joints[jt.joint];
@@ -365,6 +422,115 @@ impl Simulation {
             self.timings.other_s += c.elapsed().as_secs_f64();
         }
         Ok(())
+    }
+
+    /// Samples the path-following driver (every `every` steps): the body's position, heading
+    /// and forward speed give the steering-wheel command held until the next sample.
+    fn run_driver(&mut self) {
+        let Some(d) = &self.driver else { return };
+        if self.steps % d.params.every.max(1) != 0 {
+            return;
+        }
+        let body = d.params.body;
+        let pose = self.link_pose(body);
+        let x_axis = pose.rotation * Vector3::x();
+        let psi = x_axis.y.atan2(x_axis.x);
+        let (_, v) = self.point_state(body, &nalgebra::Point3::origin());
+        let u = v.dot(&x_axis);
+        let c = d.command(pose.translation.x, pose.translation.y, psi, u);
+        if let Some(d) = self.driver.as_mut() {
+            d.command_rad = c;
+        }
+    }
+
+    /// The path-following driver's last steering-wheel command, rad (`None` without one).
+    pub fn driver_command(&self) -> Option<f64> {
+        self.driver.as_ref().map(|d| d.command_rad)
+    }
+
+    /// Sets Rapier's force-based motor on one-DoF joint `j` (impulse joint or multibody link):
+    /// F = stiffness (target − q) + damping (target_rate − q̇), solved implicitly by Rapier.
+    fn set_joint_motor(
+        &mut self,
+        j: usize,
+        target: f64,
+        rate: f64,
+        stiffness: f64,
+        damping: f64,
+        max_force: f64,
+    ) {
+        use rapier3d_f64::prelude::{JointAxis, MotorModel};
+        let jt = &self.model.joints[j];
+        let axis = if jt.kind == crate::model::JointKind::Prismatic {
+            JointAxis::LinX
+        } else {
+            JointAxis::AngX
+        };
+        if let Some(h) = self.tree_impulse[j] {
+            if let Some(ij) = self.impulse_joints.get_mut(h, true) {
+                ij.data
+                    .set_motor_model(axis, MotorModel::ForceBased)
+                    .set_motor(axis, target, rate, stiffness, damping)
+                    .set_motor_max_force(axis, max_force);
+            }
+        } else {
+            let h = self.bodies[self.link_body[jt.child]].handle;
+            if let Some(id) = self.multibody_joints.rigid_body_link(h).copied() {
+                if let Some(mb) = self.multibody_joints.get_multibody_mut(id.multibody) {
+                    if let Some(link) = mb.link_mut(id.id) {
+                        link.joint
+                            .data
+                            .set_motor_model(axis, MotorModel::ForceBased)
+                            .set_motor(axis, target, rate, stiffness, damping)
+                            .set_motor_max_force(axis, max_force);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The coordinate and rate of one-DoF joint `j` from the bodies' states at force
+    /// evaluation (the rates extrapolated as the elements see them).
+    fn joint_state_at_forces(&self, j: usize) -> (f64, f64) {
+        let jt = &self.model.joints[j];
+        let body = |l: usize| &self.snap[self.link_body[l]];
+        let (bp, bc) = (body(jt.parent), body(jt.child));
+        let (pp, pc) = (
+            bp.pose * self.link_offset[jt.parent],
+            bc.pose * self.link_offset[jt.child],
+        );
+        let q = forward::joint_coordinates(jt, &pp, &pc)[0];
+        let axis = (pp * jt.origin).rotation * jt.axis;
+        let rate = if jt.kind == crate::model::JointKind::Prismatic {
+            let x = pc.translation.vector;
+            let vc = bc.v + bc.w.cross(&(x - bc.com));
+            let vp = bp.v + bp.w.cross(&(x - bp.com));
+            (vc - vp).dot(&axis)
+        } else {
+            (bc.w - bp.w).dot(&axis)
+        };
+        (q, rate)
+    }
+
+    /// A generalised force on one-DoF joint `j`: a torque about a revolute joint's axis or a
+    /// force along a prismatic one (at the child's origin), on the child with the reaction on
+    /// the parent.
+    fn apply_joint_effort(&mut self, j: usize, effort: f64) {
+        let jt = &self.model.joints[j];
+        let axis = (self.link_pose(jt.parent) * jt.origin).rotation * jt.axis;
+        let at = self.link_pose(jt.child).translation.vector;
+        for (link, sign) in [(jt.child, 1.0), (jt.parent, -1.0)] {
+            let b = &self.bodies[self.link_body[link]];
+            if b.kind != BodyKind::Dynamic {
+                continue;
+            }
+            let rb = &mut self.rigid_bodies[b.handle];
+            if jt.kind == crate::model::JointKind::Prismatic {
+                rb.add_force_at_point(to_rapier(&(axis * effort * sign)), to_rapier(&at), true);
+            } else {
+                rb.add_torque(to_rapier(&(axis * effort * sign)), true);
+            }
+        }
     }
 
     /// Fails with [`Error::Diverged`] when a body's state is not finite or runs away.

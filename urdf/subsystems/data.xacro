@@ -72,12 +72,38 @@
   <xacro:property name="seat_k" value="9000"/>
   <xacro:property name="seat_c" value="600"/>
 
+  <!-- Steering (docs/handling.md): steering wheel and column on the frame (in the truck the
+       column sits in the cab and reaches the frame-mounted gear through an intermediate shaft;
+       its motion with the cab is left out), a torsion bar with a linear hydraulic assist, the
+       gear (rack and pinion for the IFS, a recirculating-ball box with pitman arm for the
+       rigid axle). -->
+  <xacro:property name="steering_ratio" value="20"/>       <!-- steering wheel to road wheel, design value -->
+  <xacro:property name="m_steering_column" value="8"/>     <!-- wheel and column, part of m_frame -->
+  <xacro:property name="i_steering_column" value="0.06"/>  <!-- about the column axis, kg m^2 -->
+  <xacro:property name="x_steering_column" value="0.30"/>
+  <xacro:property name="y_steering_column" value="0.50"/>  <!-- left-hand drive -->
+  <xacro:property name="z_steering_column" value="1.00"/>
+  <xacro:property name="steering_column_tilt" value="${radians(25)}"/>  <!-- from vertical, top rearward -->
+  <xacro:property name="torsion_bar_k" value="115"/>       <!-- N m/rad (2 N m/deg) -->
+  <xacro:property name="torsion_bar_c" value="0.4"/>       <!-- N m s/rad -->
+  <xacro:property name="steering_assist" value="15"/>      <!-- hydraulic assist gain -->
+  <xacro:property name="hands_k" value="200"/>             <!-- the driver's grip, N m/rad (ride runs) -->
+  <xacro:property name="hands_c" value="2"/>               <!-- N m s/rad -->
+  <xacro:property name="pitman_arm_length" value="0.12"/>  <!-- rigid axle -->
+
+  <!-- Brakes: torque per bar of brake pressure at each wheel end (a twin pair is one), in
+       proportion to the static axle loads so that 8 bar gives 0.75 g on every axle (the
+       wheel radius 0.52 m): g_i = 0.75 F_z,i r / 8 bar. docs/handling.md. -->
+  <xacro:property name="brake_gain_front" value="1700"/>   <!-- N m/bar, 34.8 kN per wheel -->
+  <xacro:property name="brake_gain_drive" value="2750"/>   <!-- 56.4 kN per twin pair -->
+  <xacro:property name="brake_gain_trailer" value="1700"/> <!-- 35.0 kN per wheel -->
+
   <!-- Axle suspensions (rates per side at the wheel) -->
   <xacro:property name="front_spring_k" value="300000"/>
   <xacro:property name="front_leaf_friction" value="1500"/>
   <xacro:property name="front_leaf_beta" value="0.003"/>
   <xacro:property name="front_axle_damping" value="12000"/>
-  <xacro:property name="front_roll_k" value="150000"/>
+  <xacro:property name="front_roll_k" value="150000"/>     <!-- anti-roll bar, rigid axle and IFS -->
   <xacro:property name="steering_damping" value="10000"/>   <!-- rigid axle: axle-to-tie-rod damper -->
   <!-- Leaf-spring location per side (x, y in N/m; roll, wind-up, yaw in N m/rad) and damping -->
   <xacro:property name="front_leaf_location" value="5e6 1e6 2e4 3e5 1e6"/>

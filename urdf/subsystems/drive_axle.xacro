@@ -22,6 +22,7 @@
         <origin xyz="0 ${s*drive_track/2} 0"/><axis xyz="0 1 0"/>
       </joint>
       <xacro:tyre name="tyres_drive_${side}" link="wheel_drive_${side}" twin="${twin_spacing}"/>
+      <xacro:brake name="brake_drive_${side}" joint="wheel_drive_${side}_spin" gain="${brake_gain_drive}" circuit="tractor"/>
       <truckdyn:spring_damper name="drive_air_spring_${side}" stiffness="${drive_spring_k}" damping="0"
           preload="${m_drive_sprung*g/2}">
         <truckdyn:body_a link="drive_axle" xyz="-0.05 ${s*bellows_y} 0.10"/>

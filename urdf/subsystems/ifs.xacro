@@ -37,6 +37,10 @@
   <xacro:property name="spring_k" default="250000"/>
   <xacro:property name="damper_c" default="8000"/>
   <xacro:property name="coilover_preload" default="0"/>   <!-- N, compression at the design pose -->
+  <!-- Anti-roll bar: roll stiffness at the wheels (N m/rad of body roll); 0: none. A torsion
+       spring on the sum of the two lower arms' angles (truckdyn:joint_coupling, ratio -1),
+       k_arm = roll_k (track/2 - lca_inner_y)^2 / track^2 at the pivots. -->
+  <xacro:property name="roll_k" default="0"/>
   <!-- Steering gear stiffness holding the rack (N/m); 0: the rack is free. -->
   <xacro:property name="rack_k" default="0"/>
   <xacro:property name="rack_c" default="0"/>
@@ -157,5 +161,10 @@
     <xacro:steering_rack parent="${parent}"/>
     <xacro:corner side="left" reflect="1" parent="${parent}"/>
     <xacro:corner side="right" reflect="-1" parent="${parent}"/>
+    <xacro:if value="${roll_k > 0}">
+      <truckdyn:joint_coupling name="front_anti_roll_bar" input="lower_arm_left_pivot"
+          output="lower_arm_right_pivot" ratio="-1"
+          stiffness="${roll_k * (track/2 - lca_inner_y)**2 / track**2}" damping="0"/>
+    </xacro:if>
   </xacro:macro>
 </robot>

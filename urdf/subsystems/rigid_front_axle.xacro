@@ -3,8 +3,9 @@
      locate it (no joints between axle and frame), shock absorbers and an anti-roll bar; the
      steering linkage: knuckles on inclined kingpins, a tie rod between the two tie-rod arms
      (universal joint on the left, ball constraint on the right), a drag link from the pitman
-     arm of the steering gear (held: the steering wheel is not turned in ride runs) to the left
-     steering arm. Mobility of the linkage: 2 kingpins + 2 + 2 (universal joints) − 2 × 3 = 0. -->
+     arm of the steering box (its joint `pitman_arm` is the steering gear's output,
+     subsystems/steering.xacro) to the left steering arm. Mobility of the linkage: 2 kingpins +
+     pitman arm + 2 + 2 (universal joints) − 2 × 3 = 1, the steering. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro" xmlns:drake="http://drake.mit.edu"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <xacro:property name="kingpin_y" value="0.85"/>
@@ -13,6 +14,7 @@
   <xacro:property name="leaf_y" value="0.45"/>
   <xacro:property name="tie_rod_arm" value="0.24"/>
   <xacro:property name="steering_arm_z" value="0.25"/>     <!-- drag-link ball above the wheel centre -->
+  <xacro:property name="rigid_steering_arm_lever" value="0.12"/>  <!-- drag-link ball inboard of the kingpin: its lever for fore-aft pushes -->
   <xacro:property name="m_beam" value="360"/>
   <xacro:property name="m_knuckle" value="82"/>
   <xacro:macro name="rigid_front_axle">
@@ -41,6 +43,7 @@
         <origin xyz="0 ${s*(front_track/2 - kingpin_y)} 0"/><axis xyz="0 1 0"/>
       </joint>
       <xacro:tyre name="tyre_front_${side}" link="wheel_front_${side}"/>
+      <xacro:brake name="brake_front_${side}" joint="wheel_front_${side}_spin" gain="${brake_gain_front}" circuit="tractor"/>
       <truckdyn:leaf_spring name="front_leaf_${side}" rate="${front_spring_k}" friction="${front_leaf_friction}"
           beta="${front_leaf_beta}" preload="${m_front_sprung*g/2}"
           stiffness="${front_leaf_location}" location_damping="${front_leaf_location_damping}">
@@ -88,15 +91,26 @@
       <xacro:inertial m="10" cx="0" cy="0" cz="${dl_len/2}" ixx="${10*dl_len**2/12}" iyy="${10*dl_len**2/12}" izz="0.01"/>
       <visual><origin xyz="0 0 ${dl_len/2}"/><geometry><cylinder radius="0.02" length="${dl_len}"/></geometry></visual>
     </link>
+    <!-- Pitman arm of the steering box (on the frame), swinging about y; its ball moves the
+         drag link fore and aft. -->
+    <link name="pitman_arm">
+      <xacro:inertial m="4" cx="0" cy="0" cz="${-pitman_arm_length/2}" ixx="0.5" iyy="0.5" izz="0.002"/>
+      <visual><origin xyz="0 0 ${-pitman_arm_length/2}"/><geometry><box size="0.04 0.03 ${pitman_arm_length}"/></geometry></visual>
+    </link>
+    <joint name="pitman_arm" type="continuous">
+      <parent link="frame"/><child link="pitman_arm"/>
+      <origin xyz="${0.10 + dl_len} ${kingpin_y - rigid_steering_arm_lever} ${za + steering_arm_z + pitman_arm_length}"/>
+      <axis xyz="0 1 0"/>
+    </joint>
     <drake:joint name="pitman_ball" type="universal">
-      <parent link="frame"/><child link="drag_link"/>
-      <origin xyz="${0.10 + dl_len} ${kingpin_y - 0.12} ${za + steering_arm_z}" rpy="0 ${-pi/2} 0"/>
+      <parent link="pitman_arm"/><child link="drag_link"/>
+      <origin xyz="0 0 ${-pitman_arm_length}" rpy="0 ${-pi/2} 0"/>
     </drake:joint>
     <drake:ball_constraint name="drag_link_steering_arm">
       <drake:ball_constraint_body_A name="drag_link"/>
       <drake:ball_constraint_body_B name="knuckle_left"/>
       <drake:ball_constraint_p_AP value="0 0 ${dl_len}"/>
-      <drake:ball_constraint_p_BQ value="0.10 -0.12 ${steering_arm_z}"/>
+      <drake:ball_constraint_p_BQ value="0.10 ${-rigid_steering_arm_lever} ${steering_arm_z}"/>
     </drake:ball_constraint>
   </xacro:macro>
 </robot>

@@ -7,15 +7,25 @@
      for the trailing arms (the axle welded to rigid arms acts as a stabiliser in roll). -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <xacro:property name="trailer_bellows_y" value="0.65"/>
-  <xacro:macro name="fifth_wheel">
+  <!-- pitch: false welds the plate to the frame (the solo tractor, whose ballast would
+       otherwise stand on the free pitch joint as an inverted pendulum). -->
+  <xacro:macro name="fifth_wheel" params="pitch:=true">
     <link name="fifth_wheel">
       <xacro:inertial m="${m_fifth_wheel}" cx="0" cy="0" cz="-0.05" ixx="30" iyy="20" izz="40"/>
       <visual><origin xyz="0 0 -0.05"/><geometry><box size="0.9 0.9 0.08"/></geometry></visual>
     </link>
-    <joint name="fifth_wheel_pitch" type="continuous">
-      <parent link="frame"/><child link="fifth_wheel"/>
-      <origin xyz="${x_kingpin} 0 ${fifth_wheel_z}"/><axis xyz="0 1 0"/>
-    </joint>
+    <xacro:if value="${pitch}">
+      <joint name="fifth_wheel_pitch" type="continuous">
+        <parent link="frame"/><child link="fifth_wheel"/>
+        <origin xyz="${x_kingpin} 0 ${fifth_wheel_z}"/><axis xyz="0 1 0"/>
+      </joint>
+    </xacro:if>
+    <xacro:unless value="${pitch}">
+      <joint name="fifth_wheel_weld" type="fixed">
+        <parent link="frame"/><child link="fifth_wheel"/>
+        <origin xyz="${x_kingpin} 0 ${fifth_wheel_z}"/>
+      </joint>
+    </xacro:unless>
   </xacro:macro>
   <xacro:macro name="semitrailer">
     <xacro:property name="zt" value="${z_trailer_wheel - fifth_wheel_z}"/>
@@ -44,6 +54,7 @@
           <origin xyz="0 ${s*trailer_track/2} 0"/><axis xyz="0 1 0"/>
         </joint>
         <xacro:tyre name="tyre_trailer_${n}_${side}" link="wheel_trailer_${n}_${side}"/>
+        <xacro:brake name="brake_trailer_${n}_${side}" joint="wheel_trailer_${n}_${side}_spin" gain="${brake_gain_trailer}" circuit="trailer"/>
         <truckdyn:spring_damper name="trailer_air_spring_${n}_${side}" stiffness="${trailer_spring_k}" damping="0"
             preload="${m_tridem_sprung*g/6}">
           <truckdyn:body_a link="trailer_axle_${n}" xyz="-0.20 ${s*trailer_bellows_y} 0.10"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
-<!-- The wheel subsystem: a wheel link (frame at the wheel centre, y the spin axis) and its
-     Magic Formula tyre, used by every axle. The tyre file `tir` (data.xacro) is relative to
+<!-- The wheel subsystem: a wheel link (frame at the wheel centre, y the spin axis), its
+     Magic Formula tyre and its brake, used by every axle. The tyre file `tir` (data.xacro) is relative to
      urdf/; element files resolve relative to this file, hence the `../`. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
@@ -20,5 +20,10 @@
     <xacro:unless value="${twin == 0}">
       <truckdyn:tyre name="${name}" link="${link}" tir="../${tir}" contact="${tyre_contact}" twin_spacing="${twin}"/>
     </xacro:unless>
+  </xacro:macro>
+  <!-- The friction brake on spin joint `joint`: gain N m/bar, circuit `tractor` or `trailer`
+       (the scenes' brake_pressure inputs address circuits). -->
+  <xacro:macro name="brake" params="name joint gain circuit">
+    <truckdyn:brake name="${name}" joint="${joint}" gain="${gain}" circuit="${circuit}"/>
   </xacro:macro>
 </robot>

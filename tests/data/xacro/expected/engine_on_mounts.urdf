@@ -17,6 +17,7 @@
      thesis), the axes and the rear actuator's side act_rear_y are properties, so studies vary
      them (set and vary flags). -->
 <robot name="engine_on_mounts" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <!-- rigid axle -->
   <link name="chassis"/>
   <link name="powertrain">
     <inertial>

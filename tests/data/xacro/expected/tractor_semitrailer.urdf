@@ -10,8 +10,12 @@
      springs. Ten Magic Formula tyres. Data and sources: subsystems/data.xacro, docs/vehicle.md.
      Arguments: front_suspension:=ifs|rigid (default ifs), semitrailer:=true|false (default
      true; without it the tractor runs solo with the kingpin load as ballast on the fifth wheel,
-     so that the axle loads stay those of the combination). -->
+     so that the axle loads stay those of the combination), hands:=true|false (default true:
+     the driver holds the steering wheel; false for handling scenes that drive the
+     `steering_wheel` joint). The steering system: subsystems/steering.xacro. -->
 <robot name="tractor_semitrailer" xmlns:drake="http://drake.mit.edu" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <!-- rigid axle -->
+  <!-- 35.0 kN per wheel -->
   <link name="world"/>
   <joint name="tractor_free" type="floating">
     <parent link="world"/>
@@ -19,8 +23,8 @@
   </joint>
   <link name="frame">
     <inertial>
-      <origin xyz="-1.1653846153846152 0 0.9307692307692308"/>
-      <mass value="2600"/>
+      <origin xyz="-1.1699074074074072 0 0.9307098765432099"/>
+      <mass value="2592"/>
       <inertia ixx="700" ixy="0" ixz="0" iyy="9000" iyz="0" izz="9300"/>
     </inertial>
     <visual>
@@ -217,10 +221,6 @@
     <axis xyz="0 1 0"/>
     <limit effort="0" lower="-0.1" upper="0.1" velocity="0"/>
   </joint>
-  <truckdyn:spring_damper damping="20000.0" name="steering_gear" stiffness="2000000.0">
-    <truckdyn:body_a link="frame" xyz="-0.25 0.5 0.45"/>
-    <truckdyn:body_b link="rack" xyz="0 0 0"/>
-  </truckdyn:spring_damper>
   <!-- Lower wishbone: pivots about the chassis x axis at its inner point. -->
   <link name="lower_arm_left">
     <inertial>
@@ -423,8 +423,41 @@
     <truckdyn:body_a link="frame" xyz="0 -0.7 1.0"/>
     <truckdyn:body_b link="lower_arm_right" xyz="0 -0.3 0"/>
   </truckdyn:spring_damper>
+  <truckdyn:joint_coupling damping="0" input="lower_arm_left_pivot" name="front_anti_roll_bar" output="lower_arm_right_pivot" ratio="-1" stiffness="16180.07497116494"/>
+  <link name="steering_column">
+    <inertial>
+      <origin xyz="0 0 0.5"/>
+      <mass value="8"/>
+      <inertia ixx="0.7" ixy="0" ixz="0" iyy="0.7" iyz="0" izz="0.06"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.5"/>
+      <geometry>
+        <cylinder length="1.0" radius="0.02"/>
+      </geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 1.0"/>
+      <geometry>
+        <cylinder length="0.03" radius="0.25"/>
+      </geometry>
+    </visual>
+  </link>
+  <joint name="steering_wheel" type="continuous">
+    <parent link="frame"/>
+    <child link="steering_column"/>
+    <origin rpy="0 -0.4363323129985824 0" xyz="0.3 0.5 1.0"/>
+    <axis xyz="0 0 1"/>
+  </joint>
+  <truckdyn:steering_gear assist="15" input="steering_wheel" name="steering_gear" output="rack" ratio="-0.0125" torsion_damping="0.4" torsion_stiffness="115"/>
+  <truckdyn:bushing damping="0 0 0 0 0 2" name="driver_hands" stiffness="0 0 0 0 0 200">
+    <truckdyn:body_a link="frame" rpy="0 -0.4363323129985824 0" xyz="0.3 0.5 1.0"/>
+    <truckdyn:body_b link="steering_column" xyz="0 0 0"/>
+  </truckdyn:bushing>
   <truckdyn:tyre contact="tandem_cam" link="wheel_left" name="tyre_front_left" tir="../tyres/CityBus_Pac02Tire.tir"/>
   <truckdyn:tyre contact="tandem_cam" link="wheel_right" name="tyre_front_right" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="tractor" gain="1700" joint="wheel_left_spin" name="brake_front_left"/>
+  <truckdyn:brake circuit="tractor" gain="1700" joint="wheel_right_spin" name="brake_front_right"/>
   <link name="drive_axle">
     <inertial>
       <origin xyz="0 0 0"/>
@@ -461,6 +494,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_drive_left" name="tyres_drive_left" tir="../tyres/CityBus_Pac02Tire.tir" twin_spacing="0.34"/>
+  <truckdyn:brake circuit="tractor" gain="2750" joint="wheel_drive_left_spin" name="brake_drive_left"/>
   <truckdyn:spring_damper damping="0" name="drive_air_spring_left" preload="50014.97676742531" stiffness="300000">
     <truckdyn:body_a link="drive_axle" xyz="-0.05 0.6 0.10"/>
     <truckdyn:body_b link="frame" xyz="-3.75 0.6 0.9198042616162874"/>
@@ -488,6 +522,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_drive_right" name="tyres_drive_right" tir="../tyres/CityBus_Pac02Tire.tir" twin_spacing="0.34"/>
+  <truckdyn:brake circuit="tractor" gain="2750" joint="wheel_drive_right_spin" name="brake_drive_right"/>
   <truckdyn:spring_damper damping="0" name="drive_air_spring_right" preload="50014.97676742531" stiffness="300000">
     <truckdyn:body_a link="drive_axle" xyz="-0.05 -0.6 0.10"/>
     <truckdyn:body_b link="frame" xyz="-3.75 -0.6 0.9198042616162874"/>
@@ -573,6 +608,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_1_left" name="tyre_trailer_1_left" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_1_left_spin" name="brake_trailer_1_left"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_1_left" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_1" xyz="-0.20 0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-6.489999999999999 0.65 -0.23699011868421038"/>
@@ -600,6 +636,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_1_right" name="tyre_trailer_1_right" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_1_right_spin" name="brake_trailer_1_right"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_1_right" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_1" xyz="-0.20 -0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-6.489999999999999 -0.65 -0.23699011868421038"/>
@@ -648,6 +685,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_2_left" name="tyre_trailer_2_left" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_2_left_spin" name="brake_trailer_2_left"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_2_left" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_2" xyz="-0.20 0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-7.8 0.65 -0.23699011868421038"/>
@@ -675,6 +713,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_2_right" name="tyre_trailer_2_right" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_2_right_spin" name="brake_trailer_2_right"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_2_right" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_2" xyz="-0.20 -0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-7.8 -0.65 -0.23699011868421038"/>
@@ -723,6 +762,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_3_left" name="tyre_trailer_3_left" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_3_left_spin" name="brake_trailer_3_left"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_3_left" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_3" xyz="-0.20 0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-9.11 0.65 -0.23699011868421038"/>
@@ -750,6 +790,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <truckdyn:tyre contact="tandem_cam" link="wheel_trailer_3_right" name="tyre_trailer_3_right" tir="../tyres/CityBus_Pac02Tire.tir"/>
+  <truckdyn:brake circuit="trailer" gain="1700" joint="wheel_trailer_3_right_spin" name="brake_trailer_3_right"/>
   <truckdyn:spring_damper damping="0" name="trailer_air_spring_3_right" preload="31556.618684210534" stiffness="300000">
     <truckdyn:body_a link="trailer_axle_3" xyz="-0.20 -0.65 0.10"/>
     <truckdyn:body_b link="semitrailer" xyz="-9.11 -0.65 -0.23699011868421038"/>

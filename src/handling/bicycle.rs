@@ -1,0 +1,229 @@
+//! The linear single-track (bicycle) model of a two-axle vehicle, derived from the multibody
+//! model's data: the reference of the understeer test and of the steering frequency response.
+
+use crate::error::{Error, Result};
+use crate::model::{ElementKind, Model};
+use realfft::num_complex::Complex64;
+
+/// The linear bicycle model with the tyres' aligning moments:
+///
+/// m (v̇ + u r) = F_f + F_r,  I_z ṙ = (a − t_f) F_f − (b + t_r) F_r,
+/// F_f = C_f α_f, α_f = δ − (v + a r)/u,  F_r = C_r α_r, α_r = −(v − b r)/u,
+///
+/// with v the lateral velocity of the centre of mass, r the yaw rate, u the forward speed, δ the
+/// front road-wheel angle, a and b the distances of the front and rear axle from the centre of
+/// mass, C the axle cornering stiffnesses and t the pneumatic trails (the aligning moment
+/// −t F moves each axle's force behind its contact centre).
+///
+/// Steady state: δ = L/R + K a_y with the understeer gradient
+/// K = m/L' · ((b + t_r)/C_f − (a − t_f)/C_r), L' = a − t_f + b + t_r; each axle's slip angle
+/// per lateral acceleration (its cornering compliance) is D_f = m (b + t_r)/(L' C_f),
+/// D_r = m (a − t_f)/(L' C_r), K = D_f − D_r.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Bicycle {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Yaw inertia about the centre of mass, kg m².
+    pub yaw_inertia_kg_m2: f64,
+    /// Front axle ahead of the centre of mass, m.
+    pub a_m: f64,
+    /// Rear axle behind the centre of mass, m.
+    pub b_m: f64,
+    /// Front axle cornering stiffness (both sides), N/rad.
+    pub cf_n_rad: f64,
+    /// Rear axle cornering stiffness (every tyre of the axle), N/rad.
+    pub cr_n_rad: f64,
+    /// Front pneumatic trail, m.
+    pub tf_m: f64,
+    /// Rear pneumatic trail, m.
+    pub tr_m: f64,
+}
+
+impl Bicycle {
+    /// Wheelbase L = a + b, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.a_m + self.b_m
+    }
+
+    fn effective_wheelbase(&self) -> f64 {
+        self.a_m - self.tf_m + self.b_m + self.tr_m
+    }
+
+    /// Cornering compliances (D_f, D_r): each axle's slip angle per lateral acceleration,
+    /// rad/(m/s²).
+    pub fn axle_compliances(&self) -> (f64, f64) {
+        let l = self.effective_wheelbase();
+        (
+            self.mass_kg * (self.b_m + self.tr_m) / (l * self.cf_n_rad),
+            self.mass_kg * (self.a_m - self.tf_m) / (l * self.cr_n_rad),
+        )
+    }
+
+    /// The understeer gradient K = D_f − D_r, rad/(m/s²) (positive: understeer).
+    pub fn understeer_gradient(&self) -> f64 {
+        let (df, dr) = self.axle_compliances();
+        df - dr
+    }
+
+    /// Steady-state yaw-rate gain r/δ = u/(L + K u²) at forward speed `u` (m/s), 1/s.
+    pub fn yaw_rate_gain(&self, u: f64) -> f64 {
+        u / (self.wheelbase() + self.understeer_gradient() * u * u)
+    }
+
+    /// The yaw-rate response r/δ (1/s) at frequency `f_hz` and forward speed `u` (m/s).
+    pub fn yaw_rate_response(&self, u: f64, f_hz: f64) -> Complex64 {
+        let s = Complex64::new(0.0, std::f64::consts::TAU * f_hz);
+        let (m, iz, a, b) = (self.mass_kg, self.yaw_inertia_kg_m2, self.a_m, self.b_m);
+        let (cf, cr) = (self.cf_n_rad, self.cr_n_rad);
+        let (am, bm) = (a - self.tf_m, b + self.tr_m);
+        // [m s + (Cf + Cr)/u,   m u + (a Cf − b Cr)/u ] [v]   [Cf   ]
+        // [(a' Cf − b' Cr)/u,   Iz s + (a' a Cf + b' b Cr)/u] [r] = [a' Cf] δ
+        let m11 = s * m + (cf + cr) / u;
+        let m12 = Complex64::new(m * u + (a * cf - b * cr) / u, 0.0);
+        let m21 = Complex64::new((am * cf - bm * cr) / u, 0.0);
+        let m22 = s * iz + (am * a * cf + bm * b * cr) / u;
+        let (b1, b2) = (cf, am * cf);
+        let det = m11 * m22 - m12 * m21;
+        (m11 * b2 - m21 * b1) / det
+    }
+
+    /// The bicycle model of a two-axle model standing on a flat road: mass, centre of mass and
+    /// yaw inertia from every link at the design pose; the axles at the tyres' wheel centres
+    /// (tyres within 0.5 m in x form one axle); the static axle loads by the lever rule, shared
+    /// equally by the axle's contacts (a twin tyre is two); each axle's cornering stiffness
+    /// and pneumatic trail from its tyre files at that load (slope of F_y and M_z at zero slip
+    /// angle, no camber, free rolling at `speed_m_s`). Fails unless there are exactly two
+    /// axles.
+    pub fn from_model(model: &Model, gravity: f64, speed_m_s: f64) -> Result<Bicycle> {
+        let poses = model.design_poses();
+        let (mut m, mut mx, mut my) = (0.0, 0.0, 0.0);
+        for (l, link) in model.links.iter().enumerate() {
+            if let Some(i) = link.inertial {
+                let p = (poses[l] * i.origin).translation.vector;
+                m += i.mass;
+                mx += i.mass * p.x;
+                my += i.mass * p.y;
+            }
+        }
+        if !(m > 0.0) {
+            return Err(Error::Input(
+                "the bicycle model needs a model with mass".into(),
+            ));
+        }
+        let (xc, yc) = (mx / m, my / m);
+        let mut iz = 0.0;
+        for (l, link) in model.links.iter().enumerate() {
+            if let Some(i) = link.inertial {
+                let p = poses[l] * i.origin;
+                let r = p.rotation.to_rotation_matrix();
+                let iw = r.matrix() * i.inertia * r.matrix().transpose();
+                let d = p.translation.vector;
+                iz += iw[(2, 2)] + i.mass * ((d.x - xc).powi(2) + (d.y - yc).powi(2));
+            }
+        }
+        // Axles: tyres grouped by the x of their wheel centres.
+        let mut axles: Vec<(f64, Vec<usize>)> = Vec::new();
+        for (e, spec) in model.elements.iter().enumerate() {
+            if let ElementKind::Tyre(_) = spec.kind {
+                let x = (poses[spec.b.link] * spec.b.pose).translation.x;
+                match axles.iter_mut().find(|a| (a.0 - x).abs() < 0.5) {
+                    Some(a) => a.1.push(e),
+                    None => axles.push((x, vec![e])),
+                }
+            }
+        }
+        if axles.len() != 2 {
+            return Err(Error::Input(format!(
+                "the bicycle model needs a two-axle vehicle; the model's tyres stand on {} axle positions",
+                axles.len()
+            )));
+        }
+        axles.sort_by(|p, q| q.0.total_cmp(&p.0));
+        let (xf, xr) = (axles[0].0, axles[1].0);
+        let (a, b) = (xf - xc, xc - xr);
+        if !(a > 0.0 && b > 0.0) {
+            return Err(Error::Input(format!(
+                "the centre of mass (x = {xc:.3} m) is not between the axles (x = {xf:.3}, {xr:.3} m)"
+            )));
+        }
+        let w = m * gravity;
+        let loads = [w * b / (a + b), w * a / (a + b)];
+        let mut c = [0.0; 2];
+        let mut t = [0.0; 2];
+        for (k, (_, tyres)) in axles.iter().enumerate() {
+            let contacts: Vec<(&crate::model::tyre_params::TyreParams, usize)> = tyres
+                .iter()
+                .map(|&e| match &model.elements[e].kind {
+                    ElementKind::Tyre(s) => {
+                        (&*s.params, if s.twin_spacing_m > 0.0 { 2 } else { 1 })
+                    }
+                    _ => unreachable!("tyres only"),
+                })
+                .collect();
+            let n: usize = contacts.iter().map(|c| c.1).sum();
+            let fz = loads[k] / n as f64;
+            let (mut cy, mut cm) = (0.0, 0.0);
+            for (p, count) in contacts {
+                let h = 0.05; // deg
+                let plus = crate::tyres::curve::point(p, fz, h, 0.0, 0.0, speed_m_s);
+                let minus = crate::tyres::curve::point(p, fz, -h, 0.0, 0.0, speed_m_s);
+                let da = 2.0 * h.to_radians();
+                cy += count as f64 * (plus.fy_n - minus.fy_n) / da;
+                cm += count as f64 * (plus.mz_nm - minus.mz_nm) / da;
+            }
+            // ISO-W: F_y = −C α for a positive slip angle; the trail t = −M_z/F_y.
+            c[k] = cy.abs();
+            t[k] = -cm / cy;
+        }
+        Ok(Bicycle {
+            mass_kg: m,
+            yaw_inertia_kg_m2: iz,
+            a_m: a,
+            b_m: b,
+            cf_n_rad: c[0],
+            cr_n_rad: c[1],
+            tf_m: t[0],
+            tr_m: t[1],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn truck() -> Bicycle {
+        Bicycle {
+            mass_kg: 18000.0,
+            yaw_inertia_kg_m2: 60000.0,
+            a_m: 2.3,
+            b_m: 1.4,
+            cf_n_rad: 4.0e5,
+            cr_n_rad: 6.5e5,
+            tf_m: 0.05,
+            tr_m: 0.04,
+        }
+    }
+
+    /// At zero frequency the response is the steady-state gain u/(L + K u²).
+    #[test]
+    fn the_response_tends_to_the_steady_state_gain() {
+        let b = truck();
+        let h = b.yaw_rate_response(20.0, 1e-6);
+        assert!((h.re / b.yaw_rate_gain(20.0) - 1.0).abs() < 1e-9, "{h}");
+        assert!(h.arg().abs() < 1e-4, "{}", h.arg());
+    }
+
+    /// Without trails, K is the textbook m/L (b/C_f − a/C_r).
+    #[test]
+    fn without_trails_the_gradient_is_the_textbook_one() {
+        let b = Bicycle {
+            tf_m: 0.0,
+            tr_m: 0.0,
+            ..truck()
+        };
+        let l = b.wheelbase();
+        let k = b.mass_kg / l * (b.b_m / b.cf_n_rad - b.a_m / b.cr_n_rad);
+        assert!((b.understeer_gradient() - k).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,269 @@
+//! Handling: the joint-coupling element (steering gear, IFS anti-roll bar) against closed forms,
+//! the ramp-steer understeer test against the linear bicycle model of the same tractor, and the
+//! sine-sweep steering frequency response against a sine dwell at the thesis's 0.2 Hz.
+
+mod common;
+
+use std::path::Path;
+use truckdyn::handling::steering_frf::{steering_frf, SteeringSweep};
+use truckdyn::handling::understeer::{ramp_steer, RampSteer};
+use truckdyn::handling::{Servo, VehicleParts};
+use truckdyn::scene::Scene;
+
+const K: f64 = 115.0; // torsion bar, N m/rad
+const A: f64 = 15.0; // assist
+const RHO: f64 = -0.0125; // m/rad
+const KR: f64 = 2.0e5; // rack spring, N/m
+const M_RACK: f64 = 10.0;
+
+/// A column on the ground driven to θ₀, a 10 kg rack on a spring to the ground, the steering
+/// gear between them; no gravity.
+fn gear_rig(dir: &Path, theta0: f64) -> std::path::PathBuf {
+    let urdf = format!(
+        r#"<?xml version="1.0"?>
+<robot name="gear_rig" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  <link name="column"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.06"/></inertial></link>
+  <joint name="steering_wheel" type="continuous"><parent link="world"/><child link="column"/><axis xyz="0 0 1"/></joint>
+  <link name="rack"><inertial><mass value="{M_RACK}"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="rack" type="prismatic"><parent link="world"/><child link="rack"/><origin xyz="0 0 -0.5"/><axis xyz="0 1 0"/>
+    <limit lower="-0.2" upper="0.2" effort="0" velocity="0"/></joint>
+  <truckdyn:spring_damper name="rack_spring" stiffness="{KR}" damping="2000">
+    <truckdyn:body_a link="world" xyz="0 1 -0.5"/><truckdyn:body_b link="rack" xyz="0 0 0"/>
+  </truckdyn:spring_damper>
+  <truckdyn:steering_gear name="gear" input="steering_wheel" output="rack" ratio="{RHO}"
+      torsion_stiffness="{K}" torsion_damping="0.2" assist="{A}"/>
+</robot>
+"#
+    );
+    std::fs::write(dir.join("rig.urdf"), urdf).unwrap();
+    let scene = format!(
+        r#"model = "rig.urdf"
+[run]
+duration_s = 3.0
+[solver]
+dt_s = 0.001
+gravity_m_s2 = [0.0, 0.0, 0.0]
+[[inputs]]
+type = "joint_motion"
+joint = "steering_wheel"
+signal = {{ type = "step", time_s = 0.1, value = {theta0}, rise_s = 0.5 }}
+[[probes]]
+name = "gear"
+type = "element"
+element = "gear"
+"#
+    );
+    let p = dir.join("rig.toml");
+    std::fs::write(&p, scene).unwrap();
+    p
+}
+
+/// Statics of the gear: with the column at θ₀ the rack sits where the assisted torsion bar
+/// balances the spring, (1 + A) k (θ₀ − x/ρ)/ρ = k_r x, i.e.
+/// x = (1 + A) k θ₀/ρ / (k_r + (1 + A) k/ρ²), and the torsion-bar torque is k (θ₀ − x/ρ).
+#[test]
+fn the_steering_gear_holds_the_rack_where_the_closed_form_puts_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let theta0 = 0.3;
+    let scene = Scene::load(&gear_rig(dir.path(), theta0)).unwrap();
+    let rec = scene.run(&mut |_| {}).unwrap();
+    let x = *rec.column("gear_output_m").unwrap().last().unwrap();
+    let t = *rec.column("gear_torque_n_m").unwrap().last().unwrap();
+    let ka = (1.0 + A) * K / (RHO * RHO);
+    let x_want = (1.0 + A) * K * theta0 / RHO / (KR + ka);
+    let t_want = K * (theta0 - x_want / RHO);
+    println!("rack {x:.9e} m (closed form {x_want:.9e}), torque {t:.6} N m ({t_want:.6})");
+    assert!((x / x_want - 1.0).abs() < 1e-8, "{x} vs {x_want}");
+    assert!((t / t_want - 1.0).abs() < 1e-6, "{t} vs {t_want}");
+}
+
+/// The linearisation sees the gear: with the column driven, the rack's natural frequency is
+/// √((k_r + (1 + A) k/ρ²)/m)/2π.
+#[test]
+fn the_linearised_gear_stiffens_the_rack_as_the_closed_form() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = Scene::load(&gear_rig(dir.path(), 0.0)).unwrap();
+    let modes = scene.modes("rack", 10.0, 1e-4).unwrap();
+    let ka = (1.0 + A) * K / (RHO * RHO);
+    let want = ((KR + ka) / M_RACK).sqrt() / std::f64::consts::TAU;
+    let got = modes
+        .iter()
+        .map(|m| m.undamped_freq_hz)
+        .min_by(|a, b| (a - want).abs().total_cmp(&(b - want).abs()))
+        .unwrap();
+    println!("rack mode {got:.9} Hz, closed form {want:.9} Hz");
+    assert!((got / want - 1.0).abs() < 1e-9, "{got} vs {want}");
+}
+
+/// An anti-roll bar as a joint coupling (ratio −1) between two mirrored arms pivoting about x,
+/// each on a torsion spring k_s to the ground: the "bounce" mode (q_L = −q_R) keeps
+/// √(k_s/I), the "roll" mode (q_L = q_R) stiffens to √((k_s + 2 k_c)/I).
+#[test]
+fn the_anti_roll_bar_couples_roll_and_leaves_bounce() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ks, kc, i): (f64, f64, f64) = (1000.0, 400.0, 2.0);
+    let arm = |side: &str, y: f64| {
+        format!(
+            r#"<link name="arm_{side}"><inertial><mass value="1"/><inertia ixx="{i}" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="arm_{side}" type="revolute"><parent link="world"/><child link="arm_{side}"/><origin xyz="0 {y} 0"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" effort="0" velocity="0"/></joint>
+  <truckdyn:bushing name="spring_{side}" stiffness="0 0 0 {ks} 0 0" damping="0 0 0 0 0 0">
+    <truckdyn:body_a link="world" xyz="0 {y} 0"/><truckdyn:body_b link="arm_{side}" xyz="0 0 0"/>
+  </truckdyn:bushing>"#
+        )
+    };
+    let urdf = format!(
+        r#"<?xml version="1.0"?>
+<robot name="arb" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  {}
+  {}
+  <truckdyn:joint_coupling name="bar" input="arm_left" output="arm_right" ratio="-1" stiffness="{kc}"/>
+</robot>"#,
+        arm("left", 0.5),
+        arm("right", -0.5)
+    );
+    std::fs::write(dir.path().join("arb.urdf"), urdf).unwrap();
+    let p = dir.path().join("arb.toml");
+    std::fs::write(
+        &p,
+        "model = \"arb.urdf\"\n[run]\nduration_s = 1.0\n[solver]\ndt_s = 0.001\ngravity_m_s2 = [0.0, 0.0, 0.0]\n",
+    )
+    .unwrap();
+    let scene = Scene::load(&p).unwrap();
+    let mut f: Vec<f64> = scene
+        .modes("arm_left", 10.0, 1e-4)
+        .unwrap()
+        .iter()
+        .map(|m| m.undamped_freq_hz)
+        .collect();
+    f.sort_by(f64::total_cmp);
+    let tau = std::f64::consts::TAU;
+    let want = [(ks / i).sqrt() / tau, ((ks + 2.0 * kc) / i).sqrt() / tau];
+    println!("modes {f:?} Hz, closed form {want:?} Hz");
+    assert_eq!(f.len(), 2);
+    for (g, w) in f.iter().zip(want) {
+        assert!((g / w - 1.0).abs() < 1e-9, "{g} vs {w}");
+    }
+}
+
+/// Constant-speed ramp steer of the solo tractor with the rigid front axle at 60 km/h, fitted up
+/// to 1 m/s²: each axle's cornering compliance (its mean slip angle per lateral acceleration)
+/// against the linear bicycle model built from the same model (static loads by the lever rule,
+/// the .tir's cornering stiffness and pneumatic trail at those loads): within 4 % (front +2.9 %,
+/// rear −2.0 % measured; the multibody also has load transfer, camber from roll, the yaw
+/// moments of the rolling resistance under load transfer, which the bicycle lacks). The
+/// understeer gradient itself, the difference of the two compliances (10.7 − 9.5 deg/g), is
+/// 1.2 deg/g against the bicycle's 0.77: docs/handling.md explains why no 5 % bound on it can
+/// hold for a nearly neutral truck; here it must at least be understeer and below the front
+/// compliance.
+#[test]
+fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
+    let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let ramp = RampSteer {
+        rate_rad_s: 1.5f64.to_radians(),
+        start_s: 3.0,
+        duration_s: 30.0,
+        max_ay_m_s2: 1.0,
+        servo: Servo::default(),
+    };
+    let (_, u) = ramp_steer(&scene, &parts, &ramp, &mut |_| {}).unwrap();
+    println!("{}", serde_json::to_string_pretty(&u).unwrap());
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    assert!(
+        rel(u.front_compliance_deg_g, u.bicycle_front_compliance_deg_g) < 0.04,
+        "front {} vs {}",
+        u.front_compliance_deg_g,
+        u.bicycle_front_compliance_deg_g
+    );
+    assert!(
+        rel(u.rear_compliance_deg_g, u.bicycle_rear_compliance_deg_g) < 0.04,
+        "rear {} vs {}",
+        u.rear_compliance_deg_g,
+        u.bicycle_rear_compliance_deg_g
+    );
+    assert!(
+        u.understeer_gradient_deg_g > 0.0
+            && u.understeer_gradient_deg_g < 0.2 * u.front_compliance_deg_g
+    );
+    assert!(u.samples > 500, "{}", u.samples);
+}
+
+/// The sweep's frequency response against a sine dwell (another method: a steady 0.2 Hz
+/// steering sine, five whole periods after 15 s, one DFT bin) on the tractor-semitrailer with
+/// the IFS at 80 km/h: the yaw-rate gain within 0.5 % (0.27 % measured) and the time delay
+/// within 5 ms (2.6 ms).
+#[test]
+fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
+    let scene = Scene::load(&common::repo("scenes/handling_ifs.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let sweep = SteeringSweep::default();
+    let (_, frf) = steering_frf(&scene, &parts, &sweep, &mut |_| {}).unwrap();
+    // The dwell.
+    let mut sc = scene.clone();
+    let (f0, amp) = (0.2, sweep.amplitude_rad);
+    sc.spec.run.duration_s = 40.0;
+    sc.spec.run.output_dt_s = Some(0.01);
+    sc.spec
+        .inputs
+        .push(truckdyn::scene::file::InputSection::JointServo {
+            joint: "steering_wheel".into(),
+            signal: truckdyn::sim::signal::Signal::Sine {
+                amplitude: amp,
+                frequency_hz: f0,
+                phase_deg: 0.0,
+                offset: 0.0,
+            },
+            stiffness: Servo::default().stiffness,
+            damping: Servo::default().damping,
+        });
+    let mut pr = truckdyn::scene::file::ProbeSection {
+        name: "cab".into(),
+        kind: "angular_velocity".into(),
+        link: Some("cab".into()),
+        point: None,
+        joint: None,
+        element: None,
+        elements: None,
+        closure: None,
+        axes: Some("z".into()),
+        frame: Some("link".into()),
+        relative_to: None,
+    };
+    pr.name = "cab".into();
+    sc.spec.probes.push(pr);
+    let rec = sc.run(&mut |_| {}).unwrap();
+    let t = rec.column("t_s").unwrap();
+    let y = rec.column("cab_z_rad_s").unwrap();
+    let w = std::f64::consts::TAU * f0;
+    let (mut re, mut im, mut n) = (0.0, 0.0, 0);
+    for (ti, yi) in t.iter().zip(&y) {
+        if *ti >= 15.0 && *ti < 40.0 {
+            re += yi * (w * ti).cos();
+            im -= yi * (w * ti).sin();
+            n += 1;
+        }
+    }
+    // The input amp·sin(ωt) has the bin −j amp/2 · n.
+    let h = realfft::num_complex::Complex64::new(re, im)
+        / realfft::num_complex::Complex64::new(0.0, -amp * n as f64 / 2.0);
+    let gain = h.norm();
+    let delay = -h.arg().to_degrees() / (360.0 * f0);
+    let k = frf.freq_hz.partition_point(|&f| f < f0);
+    let s = (f0 - frf.freq_hz[k - 1]) / (frf.freq_hz[k] - frf.freq_hz[k - 1]);
+    let sweep_gain = frf.gain[k - 1] + s * (frf.gain[k] - frf.gain[k - 1]);
+    let sweep_delay = frf.figures.delay_at_0_2_hz_s;
+    println!(
+        "dwell: gain {gain:.5} 1/s, delay {delay:.4} s; sweep: {sweep_gain:.5}, {sweep_delay:.4}"
+    );
+    assert!(
+        (sweep_gain / gain - 1.0).abs() < 0.005,
+        "{sweep_gain} vs {gain}"
+    );
+    assert!(
+        (sweep_delay - delay).abs() < 0.005,
+        "{sweep_delay} vs {delay}"
+    );
+}
