@@ -267,3 +267,132 @@ fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
         "{sweep_delay} vs {delay}"
     );
 }
+
+/// Straight braking of the IFS tractor-semitrailer from 80 km/h at 2 bar (no wheel locks):
+/// Newton's law for the whole vehicle with the brakes' torques acting through the tyres'
+/// loaded radii r_l (each wheel: I ω̇ = F_x r_l − T_b, ω̇ = a/r_e), and the coasting
+/// deceleration before the step for the rolling resistance:
+/// a = Σ (g_i p / r_l,i) / (m + Σ I_i/(r_e,i r_l,i)) + a_coast, against the record's mean
+/// deceleration 2–8 s after the step (4–10 s of the run), within 0.1 % (0.007 % measured).
+#[test]
+fn braking_decelerates_as_newton_says() {
+    use truckdyn::handling::braking::{brake_test, BrakeTest};
+    use truckdyn::model::ElementKind;
+    let scene = Scene::load(&common::repo("scenes/handling_ifs.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let p = 2.0;
+    let test = BrakeTest {
+        pressure_bar: p,
+        start_s: 2.0,
+        rise_s: 0.3,
+        duration_s: 10.5,
+        steer_rad: 0.0,
+        circuits: None,
+        servo: Servo::default(),
+    };
+    let (rec, b) = brake_test(&scene, &parts, &test, &mut |_| {}).unwrap();
+    assert!(!b.wheel_locked);
+    let t = rec.column("t_s").unwrap();
+    let u = rec.column("hdl_speed_x_m_s").unwrap();
+    let at = |x: f64| u[t.iter().position(|&ti| ti >= x).unwrap()];
+    let measured = (at(4.0) - at(10.0)) / 6.0;
+    let coast = (at(0.5) - at(1.9)) / 1.4;
+    // Each brake's wheel: its tyre's radii from a probe at the step (the tyre element on the
+    // brake's joint child link).
+    let m = &scene.model;
+    let (mut force, mut inertia) = (0.0, 0.0);
+    let mut sc = scene.clone();
+    sc.spec.run.duration_s = 1.9;
+    for e in &m.elements {
+        if let ElementKind::Tyre(_) = e.kind {
+            sc.spec.probes.push(truckdyn::scene::file::ProbeSection {
+                name: format!("r_{}", e.name),
+                kind: "element".into(),
+                link: None,
+                point: None,
+                joint: None,
+                element: Some(e.name.clone()),
+                elements: None,
+                closure: None,
+                axes: None,
+                frame: None,
+                relative_to: None,
+            });
+        }
+    }
+    let rest = sc.run(&mut |_| {}).unwrap();
+    for e in &m.elements {
+        let ElementKind::Brake { joint, gain, .. } = e.kind else {
+            continue;
+        };
+        let wheel = m.joints[joint].child;
+        let tyre = m
+            .elements
+            .iter()
+            .find(|t| matches!(t.kind, ElementKind::Tyre(_)) && t.b.link == wheel)
+            .unwrap();
+        let ElementKind::Tyre(spec) = &tyre.kind else {
+            unreachable!()
+        };
+        let last = |c: &str| {
+            *rest
+                .column(&format!("r_{}_{c}", tyre.name))
+                .unwrap()
+                .last()
+                .unwrap()
+        };
+        let r0 = spec.params.c.unloaded_radius;
+        let rl = r0 - last("deflection_m");
+        let re = last("rolling_radius_m");
+        let i_spin = spec.spin_inertia_kg_m2;
+        force += gain * p / rl;
+        inertia += i_spin / (re * rl);
+    }
+    let predicted = force / (m.total_mass() + inertia) + coast;
+    println!("deceleration {measured:.5} m/s², Newton {predicted:.5} (coasting {coast:.5})");
+    assert!(
+        (measured / predicted - 1.0).abs() < 1e-3,
+        "{measured} vs {predicted}"
+    );
+}
+
+/// The pure-pursuit driver takes the solo tractor (IFS, 60 km/h) through a single 3.5 m lane
+/// change and holds it in the new lane: 6 s after the transition the front axle centre is
+/// within 2 cm of the offset (1 cm reached) and the heading within 0.1° (0.025°).
+#[test]
+fn the_driver_changes_lane_and_holds_the_new_one() {
+    let mut scene = Scene::load(&common::repo("scenes/handling_solo_ifs.toml")).unwrap();
+    scene.spec.run.duration_s = 12.0;
+    scene.spec.driver = Some(truckdyn::scene::file::DriverSection {
+        joint: "steering_wheel".into(),
+        body: "frame".into(),
+        reference_m: -3.7,
+        preview_s: 0.9,
+        min_preview_m: 8.0,
+        wheelbase_m: 3.7,
+        steering_ratio: 25.0,
+        understeer_rad_m_s2: 0.0,
+        max_deg: 720.0,
+        servo_n_m_rad: 1e4,
+        servo_n_m_s_rad: 20.0,
+        sample_s: 0.01,
+        path: truckdyn::scene::file::PathSection::LaneChange {
+            start_m: 20.0,
+            offset_m: 3.5,
+            transition_m: 40.0,
+            hold_m: 0.0,
+            double: false,
+        },
+    });
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let (rec, f) =
+        truckdyn::handling::lane_change::lane_change(&scene, &parts, None, &mut |_| {}).unwrap();
+    let y = *rec.column("hdl_front_y_m").unwrap().last().unwrap();
+    let yaw = *rec.column("hdl_body_yaw_rad").unwrap().last().unwrap();
+    println!(
+        "final y {y:.4} m, heading {:.4} deg; {f:?}",
+        yaw.to_degrees()
+    );
+    assert!((y - 3.5).abs() < 0.02, "{y}");
+    assert!(yaw.to_degrees().abs() < 0.1, "{yaw}");
+}

@@ -2,6 +2,7 @@
 
 use crate::error::{create_file, Error, Result};
 use crate::handling::braking::{brake_test, BrakeTest};
+use crate::handling::lane_change::lane_change;
 use crate::handling::steering_frf::{steering_frf, Response, SteeringFrf, SteeringSweep};
 use crate::handling::understeer::{ramp_steer, RampSteer};
 use crate::handling::{Servo, VehicleParts};
@@ -34,6 +35,31 @@ pub enum HandlingTool {
     /// (deg), the heading change (deg) and lateral deviation (m), and whether a wheel locked;
     /// with --out: brake_<scene>.csv (the record) and braking.json.
     Brake(BrakeArgs),
+    /// Closed-loop lane change (ISO 14791 for articulated vehicles): each scene's [driver]
+    /// (pure pursuit on its path) steers while the speed controller holds the speed (scenes in
+    /// parallel). Prints the largest path error of the tractor's front axle and of the
+    /// semitrailer's rearmost axle (m), the peak lateral accelerations at the tractor's and
+    /// semitrailer's centres of mass (m/s²) and the rearward amplification, the peak yaw rate
+    /// (deg/s), the largest articulation (deg), steering-wheel angle (deg) and torque (N m);
+    /// with --out: lane_change_<scene>.csv and lane_change.json.
+    LaneChange(LaneChangeArgs),
+}
+
+/// `truckdyn handling lane-change`.
+#[derive(Debug, clap::Args)]
+pub struct LaneChangeArgs {
+    /// Scene files with a [driver] section.
+    #[arg(required = true)]
+    pub scenes: Vec<PathBuf>,
+    /// The semitrailer's rearmost axle link (off-tracking).
+    #[arg(long, default_value = "trailer_axle_3")]
+    pub trailer_axle: String,
+    /// The vehicle's parts.
+    #[command(flatten)]
+    pub parts: PartsArgs,
+    /// Output folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 /// `truckdyn handling brake`.
@@ -197,7 +223,70 @@ pub(super) fn run(tool: &HandlingTool) -> Result<()> {
         HandlingTool::Frf(a) => frf(a),
         HandlingTool::Understeer(a) => understeer(a),
         HandlingTool::Brake(a) => brake(a),
+        HandlingTool::LaneChange(a) => lane_change_cmd(a),
     }
+}
+
+fn lane_change_cmd(a: &LaneChangeArgs) -> Result<()> {
+    let scenes: Vec<Scene> = a
+        .scenes
+        .iter()
+        .map(|p| Scene::load(p))
+        .collect::<Result<_>>()?;
+    let parts: Vec<VehicleParts> = scenes
+        .iter()
+        .map(|s| a.parts.parts(s))
+        .collect::<Result<_>>()?;
+    let t0 = std::time::Instant::now();
+    let results: Vec<_> = scenes
+        .par_iter()
+        .zip(parts.par_iter())
+        .map(|(s, p)| {
+            let axle = p.semitrailer.as_ref().map(|_| a.trailer_axle.as_str());
+            lane_change(s, p, axle, &mut |_| {})
+        })
+        .collect::<Result<_>>()?;
+    eprintln!(
+        "{} lane change(s) simulated in {:.2} s wall",
+        results.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    println!("scene,speed_m_s,max_path_error_m,max_trailer_path_error_m,tractor_peak_ay_m_s2,trailer_peak_ay_m_s2,rearward_amplification,tractor_peak_yaw_rate_deg_s,max_articulation_deg,max_steering_wheel_deg,max_steering_torque_n_m");
+    for (p, (_, f)) in a.scenes.iter().zip(&results) {
+        println!(
+            "{},{:.3},{:.4},{:.4},{:.4},{:.4},{:.4},{:.3},{:.3},{:.2},{:.3}",
+            stem(p),
+            f.speed_m_s,
+            f.max_path_error_m,
+            f.max_trailer_path_error_m,
+            f.tractor_peak_ay_m_s2,
+            f.trailer_peak_ay_m_s2,
+            f.rearward_amplification,
+            f.tractor_peak_yaw_rate_deg_s,
+            f.max_articulation_deg,
+            f.max_steering_wheel_deg,
+            f.max_steering_torque_n_m
+        );
+    }
+    if let Some(dir) = &a.out {
+        for (p, (rec, _)) in a.scenes.iter().zip(&results) {
+            let csv = dir.join(format!("lane_change_{}.csv", stem(p)));
+            rec.write_csv(create_file(&csv)?)
+                .map_err(|e| Error::Input(format!("{}: {e}", csv.display())))?;
+        }
+        let figures: Vec<_> = results.iter().map(|r| &r.1).collect();
+        let json = dir.join("lane_change.json");
+        let text = serde_json::to_string_pretty(&figures)
+            .map_err(|e| Error::Computation(e.to_string()))?;
+        create_file(&json)?
+            .write_all(text.as_bytes())
+            .map_err(|e| Error::Input(format!("{}: {e}", json.display())))?;
+        eprintln!(
+            "wrote lane_change_*.csv and lane_change.json in {}",
+            dir.display()
+        );
+    }
+    Ok(())
 }
 
 fn brake(a: &BrakeArgs) -> Result<()> {

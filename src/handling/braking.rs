@@ -1,8 +1,8 @@
 //! Straight-line and in-curve braking: a brake-pressure step on the scene's vehicle (no speed
 //! controller), the steering wheel held at a fixed angle by the servo.
 //!
-//! Figures: the stopping distance and time from the pressure step to standstill (forward speed
-//! below 0.1 m/s), the mean fully developed deceleration (ECE R13: between 0.8 and 0.1 of the
+//! Figures: the stopping distance and time from the pressure step to standstill (the body
+//! origin's horizontal speed below 0.1 m/s; distances along its path), the mean fully developed deceleration (ECE R13: between 0.8 and 0.1 of the
 //! speed at the step, d = (v_b² − v_e²)/(2 (s_e − s_b))), the peak deceleration, the largest cab
 //! (and frame) pitch change (nose down positive, ISO 8855), the brake steer (the largest change
 //! of each knuckle's steer relative to the frame with the steering wheel held), the heading
@@ -40,7 +40,7 @@ pub struct BrakeTest {
 /// The braking figures.
 #[derive(Debug, Clone, Serialize)]
 pub struct Braking {
-    /// Forward speed at the pressure step, m/s.
+    /// Speed at the pressure step, m/s.
     pub speed_at_brake_m_s: f64,
     /// Distance from the step to standstill, m (NaN if the run ends before).
     pub stopping_distance_m: f64,
@@ -48,7 +48,7 @@ pub struct Braking {
     pub stopping_time_s: f64,
     /// Mean fully developed deceleration (ECE R13), m/s².
     pub mfdd_m_s2: f64,
-    /// Peak deceleration (forward, 0.1 s mean), m/s².
+    /// Peak deceleration (of the speed along the path, 0.1 s mean), m/s².
     pub peak_deceleration_m_s2: f64,
     /// Largest cab pitch change from the step, deg (nose down positive; NaN without a cab).
     pub max_cab_pitch_deg: f64,
@@ -129,6 +129,9 @@ pub fn brake_test(
         "position",
         &parts.body,
     ));
+    let mut v = frame_probe(&format!("{PREFIX}_velocity"), "velocity", &parts.body);
+    v.axes = Some("xy".into());
+    sc.spec.probes.push(v);
     if let Some(c) = &parts.cab {
         sc.spec
             .probes
@@ -143,7 +146,10 @@ pub fn brake_test(
 pub fn braking(rec: &Recorder, parts: &VehicleParts, test: &BrakeTest) -> Result<Braking> {
     let c = |n: &str| column(rec, &format!("{PREFIX}_{n}"));
     let t = column(rec, "t_s")?;
-    let u = c("speed_x_m_s")?;
+    // The speed along the path (the horizontal velocity's magnitude: a jack-knifing tractor's
+    // forward speed in its own axes falls faster than the vehicle slows).
+    let (vx, vy) = (c("velocity_x_m_s")?, c("velocity_y_m_s")?);
+    let u: Vec<f64> = vx.iter().zip(&vy).map(|(a, b)| a.hypot(*b)).collect();
     let (px, py) = (c("position_x_m")?, c("position_y_m")?);
     let yaw = c("body_yaw_rad")?;
     let pitch = c("body_pitch_rad")?;

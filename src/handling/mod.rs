@@ -12,6 +12,7 @@
 
 pub mod bicycle;
 pub mod braking;
+pub mod lane_change;
 pub mod steering_frf;
 pub mod understeer;
 
@@ -148,13 +149,19 @@ pub(crate) fn instrument(
     signal: Signal,
     servo: Servo,
 ) -> usize {
-    let s = &mut scene.spec;
-    s.inputs.push(InputSection::JointServo {
+    scene.spec.inputs.push(InputSection::JointServo {
         joint: parts.steering_joint.clone(),
         signal,
         stiffness: servo.stiffness,
         damping: servo.damping,
     });
+    add_probes(scene, parts);
+    scene.spec.inputs.len() - 1
+}
+
+/// The probes of [`instrument`] without the servo (a scene whose `[driver]` steers).
+pub(crate) fn add_probes(scene: &mut Scene, parts: &VehicleParts) {
+    let s = &mut scene.spec;
     let body = &parts.body;
     let mut add = |p: ProbeSection| s.probes.push(p);
     let mut v = probe(&format!("{PREFIX}_speed"), "velocity", body);
@@ -210,7 +217,6 @@ pub(crate) fn instrument(
         p.element = Some(g.clone());
         add(p);
     }
-    s.inputs.len() - 1
 }
 
 /// A recorded column, or an error naming it.

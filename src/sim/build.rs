@@ -440,6 +440,7 @@ impl Simulation {
             servos,
             brake_inputs: brakes,
             driver,
+            brake_engaged: vec![false; model.joints.len()],
             root_motion,
             controllers,
             speed_control,

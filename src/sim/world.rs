@@ -92,6 +92,8 @@ pub struct Simulation {
     pub(super) servos: Vec<super::inputs::JointServo>,
     pub(super) brake_inputs: Vec<super::inputs::BrakeInput>,
     pub(super) driver: Option<super::driver::PursuitDriver>,
+    /// Per joint: whether a brake's motor has been set on it.
+    pub(super) brake_engaged: Vec<bool>,
     pub(super) root_motion: Option<super::inputs::RootMotion>,
     pub(super) controllers: Vec<super::control::ControlLoop>,
     pub(super) speed_control: Option<super::inputs::SpeedControl>,
@@ -367,7 +369,11 @@ impl Simulation {
         // Brakes: a velocity motor towards rest, its torque limited to the capacity (Coulomb
         // friction, implicit: exact lock-up).
         for (j, capacity) in brakes {
-            self.set_joint_motor(j, 0.0, 0.0, 0.0, BRAKE_DAMPING, capacity);
+            // A released brake that never acted adds no motor row to Rapier's solver.
+            if capacity > 0.0 || self.brake_engaged[j] {
+                self.brake_engaged[j] = true;
+                self.set_joint_motor(j, 0.0, 0.0, 0.0, BRAKE_DAMPING, capacity);
+            }
         }
         for jt in &self.torques {
             let j = &self.model.joints[jt.joint];

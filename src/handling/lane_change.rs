@@ -1,0 +1,206 @@
+//! Closed-loop lane changes: the scene's `[driver]` (pure pursuit) follows its path while the
+//! speed controller holds the speed; the figures of ISO 14791's lane-change tests for
+//! articulated vehicles.
+//!
+//! Figures: the largest lateral path error of the tractor's front axle centre (the body frame's
+//! origin) and of the semitrailer's rearmost axle (off-tracking), the peak lateral
+//! accelerations at the tractor's and the semitrailer's centres of mass and their ratio (the
+//! rearward amplification), the peak yaw rates, the largest articulation angle, the largest
+//! steering-wheel angle and torque.
+
+use super::{add_probes, column, VehicleParts, PREFIX};
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::scene::file::{PathSection, ProbeSection};
+use crate::scene::Scene;
+use crate::sim::driver::{LaneChange, Path};
+use crate::sim::probes::Recorder;
+use serde::Serialize;
+
+/// The lane-change figures.
+#[derive(Debug, Clone, Serialize)]
+pub struct LaneChangeFigures {
+    /// Mean forward speed, m/s.
+    pub speed_m_s: f64,
+    /// Largest |lateral error| of the tractor's front axle centre from the path, m.
+    pub max_path_error_m: f64,
+    /// Largest |lateral error| of the semitrailer's rearmost axle from the path, m (NaN solo).
+    pub max_trailer_path_error_m: f64,
+    /// Peak |lateral acceleration| at the tractor's centre of mass, m/s².
+    pub tractor_peak_ay_m_s2: f64,
+    /// Peak |lateral acceleration| at the semitrailer's centre of mass, m/s² (NaN solo).
+    pub trailer_peak_ay_m_s2: f64,
+    /// Rearward amplification: the ratio of the two peaks (NaN solo).
+    pub rearward_amplification: f64,
+    /// Peak |yaw rate| of the tractor, deg/s.
+    pub tractor_peak_yaw_rate_deg_s: f64,
+    /// Largest |articulation angle|, deg (NaN solo).
+    pub max_articulation_deg: f64,
+    /// Largest |steering-wheel angle|, deg.
+    pub max_steering_wheel_deg: f64,
+    /// Largest |steering-wheel torque|, N m (NaN without a steering gear).
+    pub max_steering_torque_n_m: f64,
+}
+
+/// The design-pose centre of mass of the links below `root` (itself included) in `root`'s
+/// frame, leaving out the subtrees of `exclude`.
+fn unit_cg(model: &Model, root: usize, exclude: &[usize]) -> nalgebra::Point3<f64> {
+    let poses = model.design_poses();
+    let mut links = vec![root];
+    let mut k = 0;
+    while k < links.len() {
+        let p = links[k];
+        for j in &model.joints {
+            if j.parent == p && !links.contains(&j.child) && !exclude.contains(&j.child) {
+                links.push(j.child);
+            }
+        }
+        k += 1;
+    }
+    let (mut m, mut c) = (0.0, nalgebra::Vector3::zeros());
+    for &l in &links {
+        if let Some(i) = model.links[l].inertial {
+            m += i.mass;
+            c += i.mass * (poses[l] * i.origin).translation.vector;
+        }
+    }
+    let c = if m > 0.0 { c / m } else { c };
+    poses[root].inverse() * nalgebra::Point3::from(c)
+}
+
+fn point_probe(name: &str, kind: &str, link: &str, p: nalgebra::Point3<f64>) -> ProbeSection {
+    ProbeSection {
+        name: name.into(),
+        kind: kind.into(),
+        link: Some(link.into()),
+        point: Some([p.x, p.y, p.z]),
+        joint: None,
+        element: None,
+        elements: None,
+        closure: None,
+        axes: None,
+        frame: Some("link".into()),
+        relative_to: None,
+    }
+}
+
+/// Runs the scene (which must have a `[driver]`) and reduces it; `trailer_axle` names the
+/// semitrailer's rearmost axle link for the off-tracking.
+pub fn lane_change(
+    scene: &Scene,
+    parts: &VehicleParts,
+    trailer_axle: Option<&str>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<(Recorder, LaneChangeFigures)> {
+    let Some(driver) = &scene.spec.driver else {
+        return Err(Error::Input(format!(
+            "{}: a lane change needs the scene's [driver] section (its path and steering law)",
+            scene.file
+        )));
+    };
+    let path: Box<dyn Path> = match driver.path.clone() {
+        PathSection::LaneChange {
+            start_m,
+            offset_m,
+            transition_m,
+            hold_m,
+            double,
+        } => Box::new(LaneChange {
+            start_m,
+            offset_m,
+            transition_m,
+            hold_m,
+            double,
+        }),
+    };
+    let mut sc = scene.clone();
+    add_probes(&mut sc, parts);
+    let m = &sc.model;
+    let body = m
+        .link_index(&parts.body)
+        .ok_or_else(|| Error::Input(format!("no link {}", parts.body)))?;
+    let trailer = parts.semitrailer.as_ref().and_then(|s| m.link_index(s));
+    let tractor_cg = unit_cg(m, body, &trailer.into_iter().collect::<Vec<_>>());
+    let mut probes = vec![
+        point_probe(
+            &format!("{PREFIX}_tractor_cg"),
+            "acceleration",
+            &parts.body,
+            tractor_cg,
+        ),
+        {
+            let mut p = point_probe(
+                &format!("{PREFIX}_front"),
+                "position",
+                &parts.body,
+                nalgebra::Point3::origin(),
+            );
+            p.frame = None;
+            p
+        },
+    ];
+    probes[0].axes = Some("y".into());
+    if let (Some(t), Some(st)) = (trailer, &parts.semitrailer) {
+        let mut p = point_probe(
+            &format!("{PREFIX}_trailer_cg"),
+            "acceleration",
+            st,
+            unit_cg(m, t, &[]),
+        );
+        p.axes = Some("y".into());
+        probes.push(p);
+        if let Some(a) = trailer_axle {
+            if m.link_index(a).is_none() {
+                return Err(Error::Input(format!("no link {a} (--trailer-axle)")));
+            }
+            let mut p = point_probe(
+                &format!("{PREFIX}_trailer_axle"),
+                "position",
+                a,
+                nalgebra::Point3::origin(),
+            );
+            p.frame = None;
+            probes.push(p);
+        }
+    }
+    sc.spec.probes.extend(probes);
+    let rec = sc.run(progress)?;
+    let c = |n: &str| column(&rec, &format!("{PREFIX}_{n}"));
+    let amax = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let (fx, fy) = (c("front_x_m")?, c("front_y_m")?);
+    let err = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .fold(0.0f64, |m, (xi, yi)| m.max((yi - path.y(*xi)).abs()))
+    };
+    let u = c("speed_x_m_s")?;
+    let ay_t = amax(&c("tractor_cg_y_m_s2")?);
+    let (ay_s, art, trailer_err) = match trailer {
+        Some(_) => (
+            amax(&c("trailer_cg_y_m_s2")?),
+            amax(&c("semitrailer_yaw_rad")?).to_degrees(),
+            match trailer_axle {
+                Some(_) => err(&c("trailer_axle_x_m")?, &c("trailer_axle_y_m")?),
+                None => f64::NAN,
+            },
+        ),
+        None => (f64::NAN, f64::NAN, f64::NAN),
+    };
+    let torque = match parts.steering_gear {
+        Some(_) => amax(&c("gear_torque_n_m")?),
+        None => f64::NAN,
+    };
+    let fig = LaneChangeFigures {
+        speed_m_s: u.iter().sum::<f64>() / u.len().max(1) as f64,
+        max_path_error_m: err(&fx, &fy),
+        max_trailer_path_error_m: trailer_err,
+        tractor_peak_ay_m_s2: ay_t,
+        trailer_peak_ay_m_s2: ay_s,
+        rearward_amplification: ay_s / ay_t,
+        tractor_peak_yaw_rate_deg_s: amax(&c("yaw_z_rad_s")?).to_degrees(),
+        max_articulation_deg: art,
+        max_steering_wheel_deg: amax(&c("steering_wheel_rad")?).to_degrees(),
+        max_steering_torque_n_m: torque,
+    };
+    Ok((rec, fig))
+}
