@@ -41,6 +41,7 @@ to_hz = 20.0
 segment_s = 0.0
 window = "rect"
 columns = ["sprung_z_m_s2"]
+delay_at_hz = 1.5
 "#,
             model.display()
         ),
@@ -53,6 +54,7 @@ columns = ["sprung_z_m_s2"]
     let (ms, mu, ks, cs, kt, ct) = (3000.0, 350.0, 300e3, 15e3, 1e6, 500.0);
     let mut worst: f64 = 0.0;
     let mut exact_peak = (0.0, 0.0);
+    let mut exact_phase = Vec::new();
     for (k, f) in table.freq_hz.iter().enumerate() {
         let w = std::f64::consts::TAU * f;
         let c = |re: f64, im: f64| Complex::new(re, im);
@@ -68,6 +70,7 @@ columns = ["sprung_z_m_s2"]
         if exact.norm() > exact_peak.1 {
             exact_peak = (*f, exact.norm());
         }
+        exact_phase.push(exact.arg().to_degrees());
         let got = Complex::from_polar(r.gain[k], r.phase_deg[k].to_radians());
         let rel = (got - exact).norm() / exact.norm();
         worst = worst.max(rel);
@@ -81,6 +84,20 @@ columns = ["sprung_z_m_s2"]
         );
     }
     eprintln!("worst relative error of H1 over 0.6–20 Hz: {worst:.2e}");
+    // The delay figure: −phase/(360 f) at 1.5 Hz, the closed form's phase unwrapped over the
+    // same bins and interpolated the same way (a phase error of 0.4° is 0.7 ms at 1.5 Hz).
+    let unwrapped = truckdyn::analysis::frf::unwrap_deg(&exact_phase);
+    let delays = truckdyn::analysis::frf::time_delays(&table.freq_hz, &unwrapped);
+    let want = truckdyn::analysis::frf::interpolate(&table.freq_hz, &delays, 1.5);
+    eprintln!(
+        "delay at 1.5 Hz: {:.5} s, closed form {want:.5} s",
+        r.figures.delay_s
+    );
+    assert!(
+        (r.figures.delay_s - want).abs() < 1e-3,
+        "{} vs {want}",
+        r.figures.delay_s
+    );
     // the peak (the wheel hop, ≈ 9.3 Hz in the sprung acceleration) lies in the closed form's bin
     assert_eq!(r.figures.peak_freq_hz, exact_peak.0, "{:?}", r.figures);
     assert!((r.figures.peak_gain / exact_peak.1 - 1.0).abs() < 0.01);

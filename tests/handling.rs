@@ -396,3 +396,39 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     assert!((y - 3.5).abs() < 0.02, "{y}");
     assert!(yaw.to_degrees().abs() < 0.1, "{yaw}");
 }
+
+/// The same response from two inputs: the steering wheel's angle held by the servo, or a torque
+/// on the free wheel (the thesis's input) with the responses divided by the measured wheel
+/// angle's. For a linear vehicle the yaw rate per steering-wheel angle does not depend on how
+/// the angle comes about: over 0.1–0.5 Hz (solo IFS tractor, 60 km/h) the gains agree within
+/// 2 % and the phases within 1.5° (0.8 % and 0.5° measured).
+#[test]
+fn torque_and_angle_inputs_give_the_same_yaw_response() {
+    use truckdyn::handling::steering_frf::{Response, SweepInput};
+    let scene = Scene::load(&common::repo("scenes/handling_solo_ifs.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let angle = SteeringSweep {
+        response: Response::YawRate,
+        ..SteeringSweep::default()
+    };
+    let torque = SteeringSweep {
+        input: SweepInput::Torque,
+        amplitude_rad: 1.5,
+        ..angle
+    };
+    let (_, a) = steering_frf(&scene, &parts, &angle, &mut |_| {}).unwrap();
+    let (_, t) = steering_frf(&scene, &parts, &torque, &mut |_| {}).unwrap();
+    let (mut dg, mut dp) = (0.0f64, 0.0f64);
+    for k in 0..a.freq_hz.len() {
+        if a.freq_hz[k] >= 0.1 && a.freq_hz[k] <= 0.5 {
+            dg = dg.max((t.gain[k] / a.gain[k] - 1.0).abs());
+            dp = dp.max((t.phase_deg[k] - a.phase_deg[k]).abs());
+        }
+    }
+    println!(
+        "largest gain difference {:.2} %, phase {dp:.2} deg",
+        100.0 * dg
+    );
+    assert!(dg < 0.02, "{dg}");
+    assert!(dp < 1.5, "{dp}");
+}

@@ -85,4 +85,29 @@ fn a_scene_studys_objectives_are_the_runs_figures() {
     );
     assert!(Objective::parse("x:nonsense", &stems).is_err());
     assert!(Objective::parse("other/x", &stems).is_err());
+    // Two shards' CSVs merge back into the same study (scene objectives are `column:figure`).
+    let names = vec!["c_susp".to_string()];
+    let objectives: Vec<String> = st.objectives.iter().map(|o| o.name.clone()).collect();
+    let (first, second) = vs.split_at(1);
+    let texts = vec![
+        (
+            "a.csv".to_string(),
+            truckdyn::kinematics::study::to_csv(&names, &objectives, first),
+        ),
+        (
+            "b.csv".to_string(),
+            truckdyn::kinematics::study::to_csv(&names, &objectives, second),
+        ),
+    ];
+    let (p, o, merged) = truckdyn::kinematics::study::merge(&texts).unwrap();
+    assert_eq!((p, o.len(), merged.len()), (names, 2, 3));
+    for (m, v) in merged.iter().zip(&vs) {
+        assert_eq!((m.index, m.pareto), (v.index, v.pareto));
+        for (a, b) in m.objectives.iter().zip(&v.objectives) {
+            assert!(
+                (a / b - 1.0).abs() < 1e-9,
+                "{a} vs {b} (10 digits in the CSV)"
+            );
+        }
+    }
 }

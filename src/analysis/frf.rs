@@ -12,6 +12,43 @@ use super::psd::Welch;
 use crate::error::{Error, Result};
 use nalgebra::Complex;
 
+/// Linear interpolation of `y(x)` at `x0` (x increasing); NaN outside.
+pub fn interpolate(x: &[f64], y: &[f64], x0: f64) -> f64 {
+    let k = x.partition_point(|&v| v < x0);
+    if k == 0 || k >= x.len() {
+        return if k < x.len() && x[k] == x0 {
+            y[k]
+        } else {
+            f64::NAN
+        };
+    }
+    let s = (x0 - x[k - 1]) / (x[k] - x[k - 1]);
+    y[k - 1] + s * (y[k] - y[k - 1])
+}
+
+/// Unwraps a phase in degrees (steps over 180° are taken as wraps).
+pub fn unwrap_deg(p: &[f64]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(p.len());
+    let mut shift = 0.0f64;
+    for (k, &v) in p.iter().enumerate() {
+        if k > 0 {
+            let d = v + shift - out[k - 1];
+            shift -= 360.0 * (d / 360.0).round();
+        }
+        out.push(v + shift);
+    }
+    out
+}
+
+/// Time delays −phase/(360 f), s, of phases in degrees (unwrapped) at frequencies in Hz.
+pub fn time_delays(freq_hz: &[f64], phase_deg: &[f64]) -> Vec<f64> {
+    phase_deg
+        .iter()
+        .zip(freq_hz)
+        .map(|(p, f)| -p / (360.0 * f))
+        .collect()
+}
+
 /// An H1 estimate: `gain[k]` (complex, output per input unit) and `coherence[k]` at `freq[k]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyResponse {

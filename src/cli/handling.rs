@@ -161,7 +161,9 @@ pub struct FrfArgs {
     /// Scene files (each a vehicle at speed; e.g. the IFS and the rigid-axle truck).
     #[arg(required = true)]
     pub scenes: Vec<PathBuf>,
-    /// The input: the steering-wheel angle (the only one so far).
+    /// The input: steering_wheel_angle (the servo holds the commanded angle) or
+    /// steering_wheel_torque (a torque on the free steering wheel, as the thesis's input on the
+    /// steering gear; the figures are then per measured steering-wheel angle).
     #[arg(long, default_value = "steering_wheel_angle")]
     pub input: String,
     /// The response: cab_yaw_rate, yaw_rate (the body's) or lateral_acceleration.
@@ -173,9 +175,12 @@ pub struct FrfArgs {
     /// Highest frequency, Hz.
     #[arg(long, default_value_t = 2.0)]
     pub to_hz: f64,
-    /// Steering-wheel amplitude, deg.
+    /// Steering-wheel amplitude (angle input), deg.
     #[arg(long, default_value_t = 20.0)]
     pub amplitude_deg: f64,
+    /// Steering-wheel torque amplitude (torque input), N m.
+    #[arg(long, default_value_t = 1.5)]
+    pub amplitude_n_m: f64,
     /// Sweep duration, s.
     #[arg(long, default_value_t = 30.0)]
     pub sweep_s: f64,
@@ -367,16 +372,26 @@ fn stem(p: &Path) -> String {
 }
 
 fn frf(a: &FrfArgs) -> Result<()> {
-    if a.input != "steering_wheel_angle" {
-        return Err(Error::Input(format!(
-            "--input {}: only steering_wheel_angle is supported",
-            a.input
-        )));
-    }
+    let (input, amplitude) = match a.input.as_str() {
+        "steering_wheel_angle" => (
+            crate::handling::steering_frf::SweepInput::Angle,
+            a.amplitude_deg.to_radians(),
+        ),
+        "steering_wheel_torque" => (
+            crate::handling::steering_frf::SweepInput::Torque,
+            a.amplitude_n_m,
+        ),
+        other => {
+            return Err(Error::Input(format!(
+                "--input {other}: choose steering_wheel_angle or steering_wheel_torque"
+            )))
+        }
+    };
     let sweep = SteeringSweep {
+        input,
         from_hz: a.from_hz,
         to_hz: a.to_hz,
-        amplitude_rad: a.amplitude_deg.to_radians(),
+        amplitude_rad: amplitude,
         start_s: a.start_s,
         sweep_s: a.sweep_s,
         tail_s: a.tail_s,

@@ -285,21 +285,23 @@ fn frf_table(t: &crate::scene::frf::FrfTable) -> String {
         .max(6);
     let _ = writeln!(
         s,
-        "{:<w$}  peak_gain  peak_hz  weighted_peak  weighted_hz  weighted_spectrum_rms  coherence",
+        "{:<w$}  peak_gain  peak_hz  weighted_peak  weighted_hz  weighted_spectrum_rms  coherence  delay_s  max_delay_s",
         "column"
     );
     for r in &t.responses {
         let f = &r.figures;
         let _ = writeln!(
             s,
-            "{:<w$}  {:>9.3e}  {:>7.2}  {:>13.3e}  {:>11.2}  {:>21.3e}  {:>9.3}",
+            "{:<w$}  {:>9.3e}  {:>7.2}  {:>13.3e}  {:>11.2}  {:>21.3e}  {:>9.3}  {:>7.4}  {:>11.4}",
             r.column,
             f.peak_gain,
             f.peak_freq_hz,
             f.weighted_peak_gain,
             f.weighted_peak_freq_hz,
             f.weighted_spectrum_rms,
-            f.mean_coherence
+            f.mean_coherence,
+            f.delay_s,
+            f.max_delay_s
         );
     }
     s

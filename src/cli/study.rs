@@ -91,35 +91,57 @@ fn write(dir: &Path, params: &[String], objectives: &[String], vs: &[Variant]) -
             vs.iter().filter(|v| v.status == "ok").collect(),
             vs.iter().filter(|v| v.pareto).collect(),
         );
-        let cloud = |set: &[&Variant], name: &str, hollow: bool| Series {
-            name: name.into(),
-            x: set.iter().map(|v| v.objectives[0]).collect(),
-            y: set.iter().map(|v| v.objectives[1]).collect(),
-            dashed: hollow,
-        };
-        let mut sorted = front.clone();
-        sorted.sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]));
-        let panel = Panel {
-            title: format!(
-                "Design study: {} variants, {} on the Pareto front",
-                vs.len(),
-                front.len()
-            ),
-            x_label: objectives[0].clone(),
-            y_label: objectives[1].clone(),
-            series: vec![Series {
-                name: String::new(),
-                x: sorted.iter().map(|v| v.objectives[0]).collect(),
-                y: sorted.iter().map(|v| v.objectives[1]).collect(),
-                dashed: false,
-            }],
-            points: vec![
-                cloud(&ok, "variants", false),
-                cloud(&front, "Pareto front", true),
-            ],
-            ..Default::default()
-        };
-        plot::draw(&dir.join("study.png"), &[panel], 1000, 750)?;
+        // One panel per pair of objectives (1–2, 3–4, …); with more than two objectives the
+        // front is over all of them, so each panel shows a projection and no front line.
+        let n = objectives.len();
+        let mut panels = Vec::new();
+        for i in (0..n).step_by(2) {
+            let j = if i + 1 < n { i + 1 } else { 0 };
+            let cloud = |set: &[&Variant], name: &str, hollow: bool| Series {
+                name: name.into(),
+                x: set.iter().map(|v| v.objectives[i]).collect(),
+                y: set.iter().map(|v| v.objectives[j]).collect(),
+                dashed: hollow,
+            };
+            let mut series = Vec::new();
+            if n == 2 {
+                let mut sorted = front.clone();
+                sorted.sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]));
+                series.push(Series {
+                    name: String::new(),
+                    x: sorted.iter().map(|v| v.objectives[0]).collect(),
+                    y: sorted.iter().map(|v| v.objectives[1]).collect(),
+                    dashed: false,
+                });
+            }
+            panels.push(Panel {
+                title: if n == 2 {
+                    format!(
+                        "Design study: {} variants, {} on the Pareto front",
+                        vs.len(),
+                        front.len()
+                    )
+                } else {
+                    format!(
+                        "Design study: {} variants, {} on the front of all {n} objectives (objectives {} and {})",
+                        vs.len(),
+                        front.len(),
+                        i + 1,
+                        j + 1
+                    )
+                },
+                x_label: objectives[i].clone(),
+                y_label: objectives[j].clone(),
+                series,
+                points: vec![
+                    cloud(&ok, "variants", false),
+                    cloud(&front, "Pareto front", true),
+                ],
+                ..Default::default()
+            });
+        }
+        let h = 750 * panels.len() as u32;
+        plot::draw(&dir.join("study.png"), &panels, 1000, h.min(2250))?;
     }
     eprintln!("wrote {}", dir.join("study.csv").display());
     Ok(())

@@ -12,6 +12,8 @@
 
 use super::bicycle::Bicycle;
 use super::{instrument, Servo, VehicleParts, PREFIX};
+
+use crate::analysis::frf::{interpolate, time_delays, unwrap_deg};
 use crate::error::{Error, Result};
 use crate::scene::file::FrfSection;
 use crate::scene::Scene;
@@ -62,14 +64,27 @@ impl Response {
     }
 }
 
+/// What the sweep drives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SweepInput {
+    /// The steering-wheel angle through the servo (the driver's hands), amplitude rad.
+    Angle,
+    /// A torque on the steering wheel (the thesis's input on the steering gear), amplitude
+    /// N m, the wheel otherwise free; the responses are then divided by the measured
+    /// steering-wheel angle's, so that the figures stay per steering-wheel angle.
+    Torque,
+}
+
 /// The sweep.
 #[derive(Debug, Clone, Copy)]
 pub struct SteeringSweep {
+    /// The input.
+    pub input: SweepInput,
     /// Lowest frequency, Hz.
     pub from_hz: f64,
     /// Highest frequency, Hz.
     pub to_hz: f64,
-    /// Steering-wheel amplitude, rad.
+    /// Amplitude: steering-wheel angle (rad) or torque (N m).
     pub amplitude_rad: f64,
     /// Sweep start, s (the vehicle settles at speed before).
     pub start_s: f64,
@@ -88,6 +103,7 @@ impl Default for SteeringSweep {
     /// at the road wheels, as the thesis's input), the cab's yaw rate.
     fn default() -> Self {
         SteeringSweep {
+            input: SweepInput::Angle,
             from_hz: 0.05,
             to_hz: 2.0,
             amplitude_rad: 20f64.to_radians(),
@@ -154,34 +170,6 @@ pub struct FrfFigures {
     pub mean_coherence: f64,
 }
 
-/// Linear interpolation of `y(x)` at `x0` (x increasing); NaN outside.
-fn interpolate(x: &[f64], y: &[f64], x0: f64) -> f64 {
-    let k = x.partition_point(|&v| v < x0);
-    if k == 0 || k >= x.len() {
-        return if k < x.len() && x[k] == x0 {
-            y[k]
-        } else {
-            f64::NAN
-        };
-    }
-    let s = (x0 - x[k - 1]) / (x[k] - x[k - 1]);
-    y[k - 1] + s * (y[k] - y[k - 1])
-}
-
-/// Unwraps a phase in degrees (steps over 180° are taken as wraps).
-fn unwrap_deg(p: &[f64]) -> Vec<f64> {
-    let mut out: Vec<f64> = Vec::with_capacity(p.len());
-    let mut shift = 0.0f64;
-    for (k, &v) in p.iter().enumerate() {
-        if k > 0 {
-            let d = v + shift - out[k - 1];
-            shift -= 360.0 * (d / 360.0).round();
-        }
-        out.push(v + shift);
-    }
-    out
-}
-
 /// Runs the sweep on `scene` and reduces it.
 pub fn steering_frf(
     scene: &Scene,
@@ -213,22 +201,30 @@ pub fn steering_frf(
     // Rows at 10 ms (or the step): 50 Hz Nyquist, far above the band.
     let k = (0.01 / dt).round().max(1.0);
     sc.spec.run.output_dt_s = Some(k * dt);
-    let input = instrument(
-        &mut sc,
-        parts,
-        Signal::Chirp {
-            amplitude: sweep.amplitude_rad,
-            from_hz: sweep.from_hz,
-            to_hz: sweep.to_hz,
-            start_s: sweep.start_s,
-            duration_s: sweep.sweep_s,
-            sweep: Sweep::Log,
-            fade_s: (0.1 * sweep.sweep_s)
-                .min(1.0 / sweep.from_hz)
-                .min(0.5 * sweep.sweep_s),
-        },
-        sweep.servo,
-    );
+    let chirp = Signal::Chirp {
+        amplitude: sweep.amplitude_rad,
+        from_hz: sweep.from_hz,
+        to_hz: sweep.to_hz,
+        start_s: sweep.start_s,
+        duration_s: sweep.sweep_s,
+        sweep: Sweep::Log,
+        fade_s: (0.1 * sweep.sweep_s)
+            .min(1.0 / sweep.from_hz)
+            .min(0.5 * sweep.sweep_s),
+    };
+    let input = match sweep.input {
+        SweepInput::Angle => instrument(&mut sc, parts, chirp, sweep.servo),
+        SweepInput::Torque => {
+            sc.spec
+                .inputs
+                .push(crate::scene::file::InputSection::JointTorque {
+                    joint: parts.steering_joint.clone(),
+                    signal: chirp,
+                });
+            crate::handling::add_probes(&mut sc, parts);
+            sc.spec.inputs.len() - 1
+        }
+    };
     let response = sweep.response.column();
     let knuckles = [
         format!("{PREFIX}_knuckle_left_yaw_rad"),
@@ -237,25 +233,42 @@ pub fn steering_frf(
     sc.spec.frf = Some(FrfSection {
         input,
         per: 1.0,
-        columns: vec![response.clone(), knuckles[0].clone(), knuckles[1].clone()],
+        columns: vec![
+            response.clone(),
+            knuckles[0].clone(),
+            knuckles[1].clone(),
+            format!("{PREFIX}_steering_wheel_rad"),
+        ],
         from_hz: sweep.from_hz,
         to_hz: sweep.to_hz,
         segment_s: 0.0,
         window: "rect".into(),
         from_s: 0.0,
+        delay_at_hz: Some(0.2),
     });
     let rec = sc.run(progress)?;
     let table = sc
         .frf(&rec)?
         .ok_or_else(|| Error::Computation("steering sweep: no frequency response".into()))?;
     let f = table.freq_hz.clone();
+    // With the torque input every response is divided by the steering-wheel angle's (gain
+    // ratio, phase difference): the figures stay per steering-wheel angle.
+    let mut table = table;
+    if sweep.input == SweepInput::Torque {
+        let sw = table.responses[3].clone();
+        for r in table.responses.iter_mut().take(3) {
+            for k in 0..r.gain.len() {
+                r.gain[k] /= sw.gain[k];
+                r.phase_deg[k] =
+                    (r.phase_deg[k] - sw.phase_deg[k] + 180.0).rem_euclid(360.0) - 180.0;
+            }
+            r.figures.mean_coherence =
+                r.coherence.iter().sum::<f64>() / r.coherence.len().max(1) as f64;
+        }
+    }
     let main = &table.responses[0];
     let phase = unwrap_deg(&main.phase_deg);
-    let delay: Vec<f64> = phase
-        .iter()
-        .zip(&f)
-        .map(|(p, fr)| -p / (360.0 * fr))
-        .collect();
+    let delay = time_delays(&f, &phase);
     let knuckle_gain = [
         table.responses[1].gain.clone(),
         table.responses[2].gain.clone(),

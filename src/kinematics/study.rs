@@ -394,7 +394,8 @@ pub fn merge(texts: &[(String, String)]) -> Result<(Vec<String>, Vec<String>, Ve
 }
 
 /// Splits the value columns into parameters and objectives (the objectives are the names in
-/// [`OBJECTIVES`]) and rebuilds the variants.
+/// [`OBJECTIVES`] or, for scene studies, `[scene/]column:figure` — a property name has no
+/// colon) and rebuilds the variants.
 fn split_columns(
     h: &[String],
     vs: Vec<(usize, Vec<f64>, String)>,
@@ -402,7 +403,7 @@ fn split_columns(
     let cols = &h[1..h.len() - 2];
     let first_obj = cols
         .iter()
-        .position(|c| OBJECTIVES.iter().any(|(n, _)| n == c))
+        .position(|c| OBJECTIVES.iter().any(|(n, _)| n == c) || c.contains(':'))
         .ok_or_else(|| Error::Input("no objective columns in the shard files".into()))?;
     let (params, objectives) = (cols[..first_obj].to_vec(), cols[first_obj..].to_vec());
     let mut out: Vec<Variant> = vs

@@ -62,10 +62,11 @@ const COLOURS: [RGBColor; 9] = [
     RGBColor(227, 119, 194),
 ];
 
-/// A compact tick label: plain decimals in [0.01, 1e4), scientific otherwise.
+/// A compact tick label: plain decimals in [0.01, 1e4), scientific otherwise; below 1e-12 in
+/// magnitude, "0" (a zero tick that came out of a float sum as 5.55e-17).
 fn tick(v: f64) -> String {
     let a = v.abs();
-    if a == 0.0 {
+    if a < 1e-12 {
         "0".into()
     } else if (0.01..1e4).contains(&a) {
         let s = format!("{v:.3}");

@@ -208,6 +208,10 @@ pub struct FrfSection {
     /// Samples before this time are left out (the vehicle settling), s.
     #[serde(default)]
     pub from_s: f64,
+    /// The frequency of each response's `delay_s` figure (the thesis's yaw-rate time delay at
+    /// 0.2 Hz), Hz; none: NaN.
+    #[serde(default)]
+    pub delay_at_hz: Option<f64>,
 }
 
 fn default_per() -> f64 {

@@ -41,6 +41,11 @@ pub struct ResponseFigures {
     pub weighted_spectrum_rms: f64,
     /// Mean coherence over the band.
     pub mean_coherence: f64,
+    /// Time delay −phase/(360 f) at `[frf] delay_at_hz` (phase unwrapped over the band,
+    /// interpolated), s; NaN without it.
+    pub delay_s: f64,
+    /// Largest time delay over the band, s.
+    pub max_delay_s: f64,
 }
 
 /// The `[frf]` result: the band's frequencies and one response per column.
@@ -221,6 +226,16 @@ impl Scene {
                     None => (f64::NAN, f64::NAN, f64::NAN),
                 };
             let coherence: Vec<f64> = bins.iter().map(|&k| h.coherence[k]).collect();
+            let phase: Vec<f64> = bins.iter().map(|&k| h.phase_deg(k)).collect();
+            let delays = crate::analysis::frf::time_delays(
+                &freq_hz,
+                &crate::analysis::frf::unwrap_deg(&phase),
+            );
+            let delay_s = c
+                .delay_at_hz
+                .map(|f0| crate::analysis::frf::interpolate(&freq_hz, &delays, f0))
+                .unwrap_or(f64::NAN);
+            let max_delay_s = delays.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
             let mean_coherence = coherence.iter().sum::<f64>() / coherence.len() as f64;
             responses.push(ColumnResponse {
                 column: col.clone(),
@@ -235,6 +250,8 @@ impl Scene {
                     weighted_peak_freq_hz,
                     weighted_spectrum_rms,
                     mean_coherence,
+                    delay_s,
+                    max_delay_s,
                 },
             });
         }

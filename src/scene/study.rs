@@ -24,6 +24,8 @@ pub const FIGURES: &[(&str, &str)] = &[
     ),
     ("frf_peak", "[frf] largest gain"),
     ("frf_weighted_peak", "[frf] largest weighted gain"),
+    ("frf_delay", "[frf] time delay at delay_at_hz, s"),
+    ("frf_max_delay", "[frf] largest time delay over the band, s"),
     ("peak_dev", "[transient] peak deviation"),
     ("settling_s", "[transient] settling time, s"),
     (
@@ -57,7 +59,9 @@ pub struct Term {
 /// scene; FIGURE default `weighted_rms`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Objective {
-    /// As written (the CSV column name).
+    /// The CSV column name: as written, with every term's figure explicit
+    /// (`column` → `column:weighted_rms`), so that `study merge` tells objectives from
+    /// properties by the colon.
     pub name: String,
     /// Its terms.
     pub terms: Vec<Term>,
@@ -68,8 +72,13 @@ impl Objective {
     pub fn parse(text: &str, stems: &[String]) -> Result<Objective> {
         let bad = |msg: String| Error::Input(format!("--objective {text}: {msg}"));
         let mut terms = Vec::new();
+        let mut canonical = Vec::new();
         for part in text.split('+') {
             let part = part.trim();
+            let prefix = part
+                .split_once('/')
+                .map(|(s, _)| format!("{s}/"))
+                .unwrap_or_default();
             let (scene, rest) = match part.split_once('/') {
                 Some((s, r)) => {
                     let i = stems.iter().position(|x| x == s).ok_or_else(|| {
@@ -96,6 +105,7 @@ impl Objective {
                     names.join(", ")
                 )));
             }
+            canonical.push(format!("{prefix}{column}:{figure}"));
             terms.push(Term {
                 scene,
                 column: column.to_string(),
@@ -103,7 +113,7 @@ impl Objective {
             });
         }
         Ok(Objective {
-            name: text.to_string(),
+            name: canonical.join("+"),
             terms,
         })
     }
@@ -262,6 +272,8 @@ impl SceneStudy {
                     ("frf_weighted_rms", f.weighted_spectrum_rms),
                     ("frf_peak", f.peak_gain),
                     ("frf_weighted_peak", f.weighted_peak_gain),
+                    ("frf_delay", f.delay_s),
+                    ("frf_max_delay", f.max_delay_s),
                 ] {
                     out.push((r.column.clone(), n.to_string(), v));
                 }
