@@ -432,3 +432,52 @@ fn torque_and_angle_inputs_give_the_same_yaw_response() {
     assert!(dg < 0.02, "{dg}");
     assert!(dp < 1.5, "{dp}");
 }
+
+/// Bad steering-gear, coupling and brake declarations are refused with the file, the line, the
+/// element and the value named.
+#[test]
+fn bad_gear_and_brake_declarations_name_the_item() {
+    let dir = tempfile::tempdir().unwrap();
+    let body = |extra: &str| {
+        format!(
+            r#"<?xml version="1.0"?>
+<robot name="r" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="col" type="continuous"><parent link="world"/><child link="a"/><axis xyz="0 0 1"/></joint>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="rack" type="prismatic"><parent link="world"/><child link="b"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="0" velocity="0"/></joint>
+  {extra}
+</robot>"#
+        )
+    };
+    for (extra, want) in [
+        (
+            r#"<truckdyn:steering_gear name="g" input="col" output="pinion" ratio="0.01" torsion_stiffness="100"/>"#,
+            r#"output="pinion": no joint of that name"#,
+        ),
+        (
+            r#"<truckdyn:steering_gear name="g" input="rack" output="col" ratio="0.01" torsion_stiffness="100"/>"#,
+            "the input must be revolute or continuous",
+        ),
+        (
+            r#"<truckdyn:joint_coupling name="g" input="col" output="rack" ratio="0" stiffness="100"/>"#,
+            r#"ratio="0" must be finite and not 0"#,
+        ),
+        (
+            r#"<truckdyn:brake name="br" joint="rack" gain="100"/>"#,
+            "a brake needs a revolute or continuous one",
+        ),
+        (
+            r#"<truckdyn:brake name="br" joint="col" gain="-1"/>"#,
+            r#"gain="-1""#,
+        ),
+    ] {
+        let p = dir.path().join("bad.urdf");
+        std::fs::write(&p, body(extra)).unwrap();
+        let e = truckdyn::model::load(&p, &Default::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(want) && e.contains("bad.urdf:8:"), "{e}");
+    }
+}

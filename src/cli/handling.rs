@@ -141,6 +141,19 @@ impl PartsArgs {
         .resolve(scene)
     }
 
+    /// Loads the scenes and resolves each one's parts.
+    fn load_all(&self, paths: &[PathBuf]) -> Result<(Vec<Scene>, Vec<VehicleParts>)> {
+        let scenes: Vec<Scene> = paths
+            .iter()
+            .map(|p| Scene::load(p))
+            .collect::<Result<_>>()?;
+        let parts = scenes
+            .iter()
+            .map(|s| self.parts(s))
+            .collect::<Result<_>>()?;
+        Ok((scenes, parts))
+    }
+
     fn servo(&self) -> Result<Servo> {
         if !(self.servo_n_m_rad > 0.0 && self.servo_n_m_s_rad >= 0.0) {
             return Err(Error::Input(format!(
@@ -233,15 +246,7 @@ pub(super) fn run(tool: &HandlingTool) -> Result<()> {
 }
 
 fn lane_change_cmd(a: &LaneChangeArgs) -> Result<()> {
-    let scenes: Vec<Scene> = a
-        .scenes
-        .iter()
-        .map(|p| Scene::load(p))
-        .collect::<Result<_>>()?;
-    let parts: Vec<VehicleParts> = scenes
-        .iter()
-        .map(|s| a.parts.parts(s))
-        .collect::<Result<_>>()?;
+    let (scenes, parts) = a.parts.load_all(&a.scenes)?;
     let t0 = std::time::Instant::now();
     let results: Vec<_> = scenes
         .par_iter()
@@ -275,17 +280,10 @@ fn lane_change_cmd(a: &LaneChangeArgs) -> Result<()> {
     }
     if let Some(dir) = &a.out {
         for (p, (rec, _)) in a.scenes.iter().zip(&results) {
-            let csv = dir.join(format!("lane_change_{}.csv", stem(p)));
-            rec.write_csv(create_file(&csv)?)
-                .map_err(|e| Error::Input(format!("{}: {e}", csv.display())))?;
+            write_record(&dir.join(format!("lane_change_{}.csv", stem(p))), rec)?;
         }
         let figures: Vec<_> = results.iter().map(|r| &r.1).collect();
-        let json = dir.join("lane_change.json");
-        let text = serde_json::to_string_pretty(&figures)
-            .map_err(|e| Error::Computation(e.to_string()))?;
-        create_file(&json)?
-            .write_all(text.as_bytes())
-            .map_err(|e| Error::Input(format!("{}: {e}", json.display())))?;
+        write_json(&dir.join("lane_change.json"), &figures)?;
         eprintln!(
             "wrote lane_change_*.csv and lane_change.json in {}",
             dir.display()
@@ -307,15 +305,7 @@ fn brake(a: &BrakeArgs) -> Result<()> {
             .map(|c| c.split(',').map(|s| s.trim().to_string()).collect()),
         servo: a.parts.servo()?,
     };
-    let scenes: Vec<Scene> = a
-        .scenes
-        .iter()
-        .map(|p| Scene::load(p))
-        .collect::<Result<_>>()?;
-    let parts: Vec<VehicleParts> = scenes
-        .iter()
-        .map(|s| a.parts.parts(s))
-        .collect::<Result<_>>()?;
+    let (scenes, parts) = a.parts.load_all(&a.scenes)?;
     let t0 = std::time::Instant::now();
     let results: Vec<_> = scenes
         .par_iter()
@@ -349,20 +339,28 @@ fn brake(a: &BrakeArgs) -> Result<()> {
     }
     if let Some(dir) = &a.out {
         for (p, (rec, _)) in a.scenes.iter().zip(&results) {
-            let csv = dir.join(format!("brake_{}.csv", stem(p)));
-            rec.write_csv(create_file(&csv)?)
-                .map_err(|e| Error::Input(format!("{}: {e}", csv.display())))?;
+            write_record(&dir.join(format!("brake_{}.csv", stem(p))), rec)?;
         }
         let figures: Vec<_> = results.iter().map(|r| &r.1).collect();
-        let json = dir.join("braking.json");
-        let text = serde_json::to_string_pretty(&figures)
-            .map_err(|e| Error::Computation(e.to_string()))?;
-        create_file(&json)?
-            .write_all(text.as_bytes())
-            .map_err(|e| Error::Input(format!("{}: {e}", json.display())))?;
+        write_json(&dir.join("braking.json"), &figures)?;
         eprintln!("wrote brake_*.csv and braking.json in {}", dir.display());
     }
     Ok(())
+}
+
+/// Writes a run's record as CSV.
+fn write_record(path: &Path, rec: &crate::sim::probes::Recorder) -> Result<()> {
+    rec.write_csv(create_file(path)?)
+        .map_err(|e| Error::Input(format!("{}: {e}", path.display())))
+}
+
+/// Writes a value as pretty JSON.
+fn write_json<T: serde::Serialize + ?Sized>(path: &Path, value: &T) -> Result<()> {
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| Error::Computation(e.to_string()))?;
+    create_file(path)?
+        .write_all(text.as_bytes())
+        .map_err(|e| Error::Input(format!("{}: {e}", path.display())))
 }
 
 fn stem(p: &Path) -> String {
@@ -398,15 +396,7 @@ fn frf(a: &FrfArgs) -> Result<()> {
         response: a.output.parse::<Response>()?,
         servo: a.parts.servo()?,
     };
-    let scenes: Vec<Scene> = a
-        .scenes
-        .iter()
-        .map(|p| Scene::load(p))
-        .collect::<Result<_>>()?;
-    let parts: Vec<VehicleParts> = scenes
-        .iter()
-        .map(|s| a.parts.parts(s))
-        .collect::<Result<_>>()?;
+    let (scenes, parts) = a.parts.load_all(&a.scenes)?;
     let t0 = std::time::Instant::now();
     let results: Vec<SteeringFrf> = scenes
         .par_iter()
@@ -449,12 +439,7 @@ fn frf(a: &FrfArgs) -> Result<()> {
                 .write_all(r.to_csv().as_bytes())
                 .map_err(|e| Error::Input(format!("{}: {e}", path.display())))?;
         }
-        let json = dir.join("frf.json");
-        let text = serde_json::to_string_pretty(&results)
-            .map_err(|e| Error::Computation(e.to_string()))?;
-        create_file(&json)?
-            .write_all(text.as_bytes())
-            .map_err(|e| Error::Input(format!("{}: {e}", json.display())))?;
+        write_json(&dir.join("frf.json"), &results)?;
         let mut gain = Panel {
             title: "Steering frequency response: gain".into(),
             x_label: "frequency (Hz)".into(),
@@ -567,16 +552,9 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
         }
     }
     if let Some(dir) = &a.out {
-        let csv = dir.join("ramp.csv");
-        let f = create_file(&csv)?;
-        rec.write_csv(f)
-            .map_err(|e| Error::Input(format!("{}: {e}", csv.display())))?;
-        let json = dir.join("understeer.json");
-        let text =
-            serde_json::to_string_pretty(&u).map_err(|e| Error::Computation(e.to_string()))?;
-        create_file(&json)?
-            .write_all(text.as_bytes())
-            .map_err(|e| Error::Input(format!("{}: {e}", json.display())))?;
+        let (csv, json) = (dir.join("ramp.csv"), dir.join("understeer.json"));
+        write_record(&csv, &rec)?;
+        write_json(&json, &u)?;
         eprintln!("wrote {} and {}", csv.display(), json.display());
     }
     Ok(())

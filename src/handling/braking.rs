@@ -9,9 +9,9 @@
 //! change and the lateral deviation of the frame's origin from its path at the step, and whether
 //! a front or rear wheel locked.
 
-use super::{column, instrument, Servo, VehicleParts, PREFIX};
+use super::{column, instrument, probe, Servo, VehicleParts, PREFIX};
 use crate::error::{Error, Result};
-use crate::scene::file::{InputSection, ProbeSection};
+use crate::scene::file::InputSection;
 use crate::scene::Scene;
 use crate::sim::probes::Recorder;
 use crate::sim::signal::Signal;
@@ -65,22 +65,6 @@ pub struct Braking {
     pub wheel_locked: bool,
 }
 
-fn frame_probe(name: &str, kind: &str, link: &str) -> ProbeSection {
-    ProbeSection {
-        name: name.into(),
-        kind: kind.into(),
-        link: Some(link.into()),
-        point: None,
-        joint: None,
-        element: None,
-        elements: None,
-        closure: None,
-        axes: None,
-        frame: None,
-        relative_to: None,
-    }
-}
-
 /// Runs the braking manoeuvre on `scene` (its speed controller removed) and reduces it.
 pub fn brake_test(
     scene: &Scene,
@@ -124,18 +108,18 @@ pub fn brake_test(
         },
         test.servo,
     );
-    sc.spec.probes.push(frame_probe(
+    sc.spec.probes.push(probe(
         &format!("{PREFIX}_position"),
         "position",
         &parts.body,
     ));
-    let mut v = frame_probe(&format!("{PREFIX}_velocity"), "velocity", &parts.body);
+    let mut v = probe(&format!("{PREFIX}_velocity"), "velocity", &parts.body);
     v.axes = Some("xy".into());
     sc.spec.probes.push(v);
     if let Some(c) = &parts.cab {
         sc.spec
             .probes
-            .push(frame_probe(&format!("{PREFIX}_cab"), "attitude", c));
+            .push(probe(&format!("{PREFIX}_cab"), "attitude", c));
     }
     let rec = sc.run(progress)?;
     let b = braking(&rec, parts, test)?;

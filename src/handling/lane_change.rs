@@ -8,7 +8,7 @@
 //! rearward amplification), the peak yaw rates, the largest articulation angle, the largest
 //! steering-wheel angle and torque.
 
-use super::{add_probes, column, VehicleParts, PREFIX};
+use super::{add_probes, column, probe, VehicleParts, PREFIX};
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::scene::file::{PathSection, ProbeSection};
@@ -69,19 +69,10 @@ fn unit_cg(model: &Model, root: usize, exclude: &[usize]) -> nalgebra::Point3<f6
 }
 
 fn point_probe(name: &str, kind: &str, link: &str, p: nalgebra::Point3<f64>) -> ProbeSection {
-    ProbeSection {
-        name: name.into(),
-        kind: kind.into(),
-        link: Some(link.into()),
-        point: Some([p.x, p.y, p.z]),
-        joint: None,
-        element: None,
-        elements: None,
-        closure: None,
-        axes: None,
-        frame: Some("link".into()),
-        relative_to: None,
-    }
+    let mut pr = probe(name, kind, link);
+    pr.point = Some([p.x, p.y, p.z]);
+    pr.frame = Some("link".into());
+    pr
 }
 
 /// Runs the scene (which must have a `[driver]`) and reduces it; `trailer_axle` names the

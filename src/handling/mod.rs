@@ -116,7 +116,8 @@ impl Default for Servo {
     }
 }
 
-fn probe(name: &str, kind: &str, link: &str) -> ProbeSection {
+/// A probe section of `kind` on `link` with every optional key unset.
+pub(crate) fn probe(name: &str, kind: &str, link: &str) -> ProbeSection {
     ProbeSection {
         name: name.into(),
         kind: kind.into(),

@@ -695,6 +695,22 @@ fn leaf_spring(src: &Src, n: roxmltree::Node) -> Result<LeafSpringSpec> {
     })
 }
 
+/// The joint an attribute names: its index and the name as written.
+fn joint_attr<'a>(
+    src: &Src,
+    model: &Model,
+    n: roxmltree::Node<'a, '_>,
+    attr: &str,
+) -> Result<(usize, &'a str)> {
+    let j = req(src, n, attr)?;
+    let i = model
+        .joints
+        .iter()
+        .position(|jt| jt.name == j)
+        .ok_or_else(|| err(src, n, format!("{attr}=\"{j}\": no joint of that name")))?;
+    Ok((i, j))
+}
+
 /// `<truckdyn:brake name= joint= gain= max_torque= circuit=>`: a friction brake on a spin joint.
 fn brake(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
     only_attrs(src, n, &["name", "joint", "gain", "max_torque", "circuit"])?;
@@ -709,12 +725,7 @@ fn brake(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
             ),
         ));
     }
-    let j = req(src, n, "joint")?;
-    let joint = model
-        .joints
-        .iter()
-        .position(|jt| jt.name == j)
-        .ok_or_else(|| err(src, n, format!("joint=\"{j}\": no joint of that name")))?;
+    let (joint, j) = joint_attr(src, model, n, "joint")?;
     let kind = model.joints[joint].kind;
     if !matches!(kind, JointKind::Revolute | JointKind::Continuous) {
         return Err(err(
@@ -800,12 +811,7 @@ fn joint_coupling(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()
         ));
     }
     let joint = |attr: &str| -> Result<usize> {
-        let j = req(src, n, attr)?;
-        let i = model
-            .joints
-            .iter()
-            .position(|jt| jt.name == j)
-            .ok_or_else(|| err(src, n, format!("{attr}=\"{j}\": no joint of that name")))?;
+        let (i, j) = joint_attr(src, model, n, attr)?;
         let kind = model.joints[i].kind;
         let ok = match attr {
             "input" => matches!(kind, JointKind::Revolute | JointKind::Continuous),
