@@ -7,6 +7,7 @@ mod attr;
 mod element;
 mod extensions;
 pub mod forward;
+mod joint_elements;
 mod load;
 mod mount_params;
 pub mod tir;

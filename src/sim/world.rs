@@ -262,57 +262,13 @@ impl Simulation {
             self.timings.other_s += (now - *c).as_secs_f64();
             *c = now;
         }
-        let mut efforts: Vec<(usize, f64)> = Vec::new();
-        #[allow(clippy::type_complexity)]
-        let mut gears: Vec<(usize, f64, f64, f64, f64, f64, f64)> = Vec::new();
-        let mut brakes: Vec<(usize, f64)> = Vec::new();
         for (i, spec) in self.model.elements.iter().enumerate() {
-            if let crate::model::ElementKind::JointCoupling {
-                input,
-                output,
-                ratio,
-                stiffness,
-                damping,
-                assist,
-                ..
-            } = spec.kind
-            {
-                let (si, so) = (
-                    self.joint_state_at_forces(input),
-                    self.joint_state_at_forces(output),
-                );
-                if let Some((qi, qo)) = self.elements[i].evaluate_joints(si, so, dt) {
-                    if !(qi.is_finite() && qo.is_finite()) {
-                        return Err(Error::Diverged {
-                            t: self.t,
-                            what: format!(
-                                "steering gear \"{}\" returned a non-finite effort",
-                                spec.name
-                            ),
-                        });
-                    }
-                    // The column's torque explicitly; the output's (1 + A) T/ρ as Rapier's
-                    // implicit joint motor towards ρ θ (the stiff gear would make an explicit
-                    // force unstable on a light pitman arm: ω dt ≈ 5 at 1 ms).
-                    efforts.push((input, qi));
-                    let theta = self.elements[i].outputs()[2];
-                    gears.push((
-                        output,
-                        ratio * theta,
-                        ratio * si.1,
-                        assist,
-                        stiffness,
-                        damping,
-                        ratio,
-                    ));
-                }
-                continue;
-            }
-            if let crate::model::ElementKind::Brake { joint, .. } = spec.kind {
-                let s = self.joint_state_at_forces(joint);
-                self.elements[i].evaluate_joints(s, (0.0, 0.0), dt);
-                brakes.push((joint, self.elements[i].outputs()[1]));
-                continue;
+            if matches!(
+                spec.kind,
+                crate::model::ElementKind::JointCoupling { .. }
+                    | crate::model::ElementKind::Brake { .. }
+            ) {
+                continue; // joint-space elements: apply_joint_elements
             }
             let state = |a: &Attachment| {
                 let bi = self.link_body[a.link];
@@ -359,22 +315,7 @@ impl Simulation {
                 }
             }
         }
-        for (j, e) in efforts {
-            self.apply_joint_effort(j, e);
-        }
-        for (j, target, rate, assist, k, c, ratio) in gears {
-            let s = (1.0 + assist) / (ratio * ratio);
-            self.set_joint_motor(j, target, rate, s * k, s * c, f64::MAX);
-        }
-        // Brakes: a velocity motor towards rest, its torque limited to the capacity (Coulomb
-        // friction, implicit: exact lock-up).
-        for (j, capacity) in brakes {
-            // A released brake that never acted adds no motor row to Rapier's solver.
-            if capacity > 0.0 || self.brake_engaged[j] {
-                self.brake_engaged[j] = true;
-                self.set_joint_motor(j, 0.0, 0.0, 0.0, BRAKE_DAMPING, capacity);
-            }
-        }
+        self.apply_joint_elements(dt)?;
         for jt in &self.torques {
             let j = &self.model.joints[jt.joint];
             let axis = (self.link_pose(j.parent) * j.origin).rotation * j.axis;
@@ -426,6 +367,68 @@ impl Simulation {
         }
         if let Some(c) = clock {
             self.timings.other_s += c.elapsed().as_secs_f64();
+        }
+        Ok(())
+    }
+
+    /// The joint-space elements: a joint coupling's input effort explicitly and its output's
+    /// (1 + A) T/ρ as Rapier's implicit joint motor towards ρ θ (the stiff gear would make an
+    /// explicit force unstable on a light pitman arm: ω dt ≈ 5 at 1 ms); a brake as a velocity
+    /// motor towards rest whose torque is limited to its capacity (Coulomb friction, implicit:
+    /// exact lock-up). Internal states advance by `dt`.
+    fn apply_joint_elements(&mut self, dt: f64) -> Result<()> {
+        use crate::model::ElementKind;
+        for i in 0..self.model.elements.len() {
+            match self.model.elements[i].kind {
+                ElementKind::JointCoupling {
+                    input,
+                    output,
+                    ratio,
+                    stiffness,
+                    damping,
+                    assist,
+                    ..
+                } => {
+                    let (si, so) = (
+                        self.joint_state_at_forces(input),
+                        self.joint_state_at_forces(output),
+                    );
+                    let Some((qi, qo)) = self.elements[i].evaluate_joints(si, so, dt) else {
+                        continue;
+                    };
+                    if !(qi.is_finite() && qo.is_finite()) {
+                        return Err(Error::Diverged {
+                            t: self.t,
+                            what: format!(
+                                "joint coupling \"{}\" returned a non-finite effort",
+                                self.model.elements[i].name
+                            ),
+                        });
+                    }
+                    self.apply_joint_effort(input, qi);
+                    let theta = self.elements[i].outputs()[2];
+                    let s = (1.0 + assist) / (ratio * ratio);
+                    self.set_joint_motor(
+                        output,
+                        ratio * theta,
+                        ratio * si.1,
+                        s * stiffness,
+                        s * damping,
+                        f64::MAX,
+                    );
+                }
+                ElementKind::Brake { joint, .. } => {
+                    let st = self.joint_state_at_forces(joint);
+                    self.elements[i].evaluate_joints(st, (0.0, 0.0), dt);
+                    let capacity = self.elements[i].outputs()[1];
+                    // A released brake that never acted adds no motor row to Rapier's solver.
+                    if capacity > 0.0 || self.brake_engaged[joint] {
+                        self.brake_engaged[joint] = true;
+                        self.set_joint_motor(joint, 0.0, 0.0, 0.0, BRAKE_DAMPING, capacity);
+                    }
+                }
+                _ => {}
+            }
         }
         Ok(())
     }
