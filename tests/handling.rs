@@ -266,6 +266,19 @@ fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
         (sweep_delay - delay).abs() < 0.005,
         "{sweep_delay} vs {delay}"
     );
+    // docs/handling.md's IFS column (delay at 0.2 Hz, largest delay, peak gain) stays true.
+    let f = &frf.figures;
+    assert!(
+        (f.delay_at_0_2_hz_s + 0.1433).abs() < 5e-4,
+        "{}",
+        f.delay_at_0_2_hz_s
+    );
+    assert!((f.max_delay_s - 0.2132).abs() < 5e-4, "{}", f.max_delay_s);
+    assert!(
+        (f.peak_gain / 0.37742 - 1.0).abs() < 1e-3,
+        "{}",
+        f.peak_gain
+    );
 }
 
 /// Straight braking of the IFS tractor-semitrailer from 80 km/h at 2 bar (no wheel locks):
@@ -273,7 +286,7 @@ fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
 /// loaded radii r_l (each wheel: I ω̇ = F_x r_l − T_b, ω̇ = a/r_e), and the coasting
 /// deceleration before the step for the rolling resistance:
 /// a = Σ (g_i p / r_l,i) / (m + Σ I_i/(r_e,i r_l,i)) + a_coast, against the record's mean
-/// deceleration 2–8 s after the step (4–10 s of the run), within 0.1 % (0.007 % measured).
+/// deceleration 2–8 s after the step (4–10 s of the run), within 0.03 % (0.007 % measured).
 #[test]
 fn braking_decelerates_as_newton_says() {
     use truckdyn::handling::braking::{brake_test, BrakeTest};
@@ -351,7 +364,7 @@ fn braking_decelerates_as_newton_says() {
     let predicted = force / (m.total_mass() + inertia) + coast;
     println!("deceleration {measured:.5} m/s², Newton {predicted:.5} (coasting {coast:.5})");
     assert!(
-        (measured / predicted - 1.0).abs() < 1e-3,
+        (measured / predicted - 1.0).abs() < 3e-4,
         "{measured} vs {predicted}"
     );
 }
