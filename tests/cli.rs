@@ -739,7 +739,7 @@ fn every_out_creates_its_folder_and_sweeps_warn_beyond_the_joint_limits() {
     // per joint.
     let err = text(&o.stderr);
     assert!(
-        err.contains("travel_m = 0.3: joint \"upper_arm_left_pivot\" is at 0.8645 beyond its limits [-0.6, 0.6]"),
+        err.contains("travel_m = 0.3: joint \"upper_arm_left_pivot\" is at 0.8706 beyond its limits [-0.6, 0.6]"),
         "{err}"
     );
     assert_eq!(err.matches("upper_arm_left_pivot").count(), 1, "{err}");

@@ -20,18 +20,24 @@ fn ifs(overrides: &[&str]) -> Model {
 /// Parallel, equal, horizontal wishbones (0.5 m) and a parallel tie rod of the same length: the
 /// wheel carrier translates without rotating.
 const PARALLELOGRAM: &[&str] = &[
-    "lca_inner_y=0.35",
-    "lca_inner_z=0.30",
+    "lca_front_y=0.35",
+    "lca_rear_y=0.35",
+    "lca_front_z=0.30",
+    "lca_rear_z=0.30",
     "lbj_y=0.85",
     "lbj_z=0.30",
-    "uca_inner_y=0.35",
-    "uca_inner_z=0.75",
+    "uca_front_y=0.35",
+    "uca_rear_y=0.35",
+    "uca_front_z=0.75",
+    "uca_rear_z=0.75",
     "ubj_x=0",
     "ubj_y=0.85",
     "ubj_z=0.75",
     "rack_length=0.7",
-    "steering_arm_y=0.85",
+    "tierod_inner_z=0.45",
+    "steering_arm_joint_y=0.85",
     "steering_arm_joint_z=0.45",
+    "static_camber_deg=0",
 ];
 
 #[test]
@@ -109,12 +115,12 @@ fn symmetric_axle_design_values_and_no_hysteresis() {
             (a[1] - a[2]).abs() < 1e-8 && (a[4] - a[5]).abs() < 1e-8 && (a[6] - a[7]).abs() < 1e-5
         );
     }
-    // Zero travel gives the design values (static toe and camber 0 in this file).
+    // Zero travel gives the design values (static toe 0 and camber 0.25° in this file).
     let zero = &up.rows[n / 2];
     assert!(
         zero[0].abs() < 1e-12
             && zero[1].abs() < 1e-8
-            && zero[4].abs() < 1e-8
+            && (zero[4] - 0.25).abs() < 1e-8
             && zero[12].abs() < 1e-12
     );
     // Roll: left and right swap with the sign of the roll angle.
@@ -134,14 +140,14 @@ fn symmetric_axle_design_values_and_no_hysteresis() {
             "{a:?} {b:?}"
         );
     }
-    // The documented kingpin (docs/model-format.md): the line from the lower ball joint
-    // (0, 0.85, 0.30) to the upper one (−0.03, 0.80, 0.75) inclines atan(0.05/0.45) = 6.34° in
-    // the front view (KPI) and atan(0.03/0.45) = 3.81° rearward in the side view (caster).
+    // The documented kingpin (docs/kinematics.md): the line from the lower ball joint
+    // (0, 0.87, 0.32) to the upper one (−0.025, 0.815, 0.72) inclines atan(0.055/0.40) = 7.83°
+    // in the front view (KPI) and atan(0.025/0.40) = 3.58° rearward in the side view (caster).
     let col = |t: &truckdyn::kinematics::sweep::SweepTable, row: &[f64], name: &str| {
         row[t.columns.iter().position(|x| x == name).unwrap()]
     };
-    let kpi = (0.05f64 / 0.45).atan().to_degrees();
-    let caster = (0.03f64 / 0.45).atan().to_degrees();
+    let kpi = (0.055f64 / 0.40).atan().to_degrees();
+    let caster = (0.025f64 / 0.40).atan().to_degrees();
     for side in ["left", "right"] {
         let (k, c) = (
             col(&up, zero, &format!("kpi_{side}_deg")),
@@ -150,10 +156,10 @@ fn symmetric_axle_design_values_and_no_hysteresis() {
         assert!((k - kpi).abs() < 1e-4, "{side}: KPI {k} vs {kpi}");
         assert!((c - caster).abs() < 1e-4, "{side}: caster {c} vs {caster}");
     }
-    // Steer: the shipped geometry's steering arms point straight back (arm joint y = ball-joint
-    // y), so it steers nearly parallel — the outer wheel even turns 0.17° more at 12° (slight
-    // anti-Ackermann; issue 18 gives the IFS a designed geometry). The Ackermann error column
-    // equals the ideal-outer formula applied here to the two steer columns.
+    // Steer: the steering arms lean inboard towards the rear axle (Ackermann trapezoid), so
+    // the inner wheel turns more than the outer one — but less than the ideal Ackermann
+    // difference (partial Ackermann: 0 < error < the ideal difference). The Ackermann error
+    // column equals the ideal-outer formula applied here to the two steer columns.
     let st = sweep(
         &m,
         &axle,
@@ -168,12 +174,15 @@ fn symmetric_axle_design_values_and_no_hysteresis() {
     assert!(l.abs() > 1.0 && r.abs() > 1.0 && l.signum() == r.signum());
     // Steering to the left (positive) makes the left wheel the inner one, and vice versa.
     let (inner, outer) = if l > 0.0 { (l, r) } else { (r, l) };
-    let d = outer.abs() - inner.abs();
-    assert!((d - 0.1746).abs() < 1e-3, "outer − inner {d}°");
     let ideal = (1.0 / (1.0 / inner.abs().to_radians().tan() + 2.0 / 3.8))
         .atan()
         .to_degrees();
     assert!((c("ackermann_error_deg") - (outer.abs() - ideal)).abs() < 1e-9);
+    let err = c("ackermann_error_deg");
+    assert!(
+        outer.abs() < inner.abs() && err > 0.0 && err < inner.abs() - ideal,
+        "inner {inner}°, outer {outer}°, ideal outer {ideal}°"
+    );
 }
 
 #[test]
@@ -281,8 +290,9 @@ fn small_study(vary: &[&str]) -> truckdyn::kinematics::study::Study {
 #[test]
 fn study_pareto_front_failures_and_shards() {
     use truckdyn::kinematics::study::{merge, to_csv};
-    // rack_length 1.75 m makes the tie rods too short to reach (their drawn cylinders get a
-    // negative length, or the loop cannot close): those variants fail per row.
+    // rack_length 1.4 m and more puts the inner tie-rod joints outboard of the steering arms
+    // (0.80 m): the short tie rods cannot follow the roll sweep, and those variants fail per
+    // row.
     let st = small_study(&["rack_length=0.7:1.75:4", "steering_arm_joint_z=0.40:0.50:3"]);
     st.check().unwrap();
     let all = st.run(0, 1, &|_| {});
@@ -290,7 +300,7 @@ fn study_pareto_front_failures_and_shards() {
     let failed: Vec<_> = all.iter().filter(|v| v.status != "ok").collect();
     assert!(
         !failed.is_empty()
-            && failed.iter().all(|v| v.params[0] > 1.5
+            && failed.iter().all(|v| v.params[0] > 1.3
                 && (v.status.contains("cannot be assembled")
                     || v.status.contains("must not be negative"))),
         "{failed:?}"

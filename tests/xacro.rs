@@ -25,11 +25,12 @@ fn corner_expands_and_its_closures_are_assembled() {
     ] {
         assert!(m.link_index(n).is_some(), "{n}");
     }
-    // The box_inertial macro computed m (y² + z²)/12 for the lower arm: 40 (0.5² + 0.08²)/12.
+    // The box-inertia macro computed m (y² + z²)/12 for the lower arm, y its front-view length
+    // |lbj_y − lca_front_y| = 0.52 m: 40 (0.52² + 0.08²)/12.
     let la = m.links[m.link_index("lower_arm_left").unwrap()]
         .inertial
         .unwrap();
-    assert!((la.inertia[(0, 0)] - 40.0 * (0.25 + 0.0064) / 12.0).abs() < 1e-12);
+    assert!((la.inertia[(0, 0)] - 40.0 * (0.52f64.powi(2) + 0.0064) / 12.0).abs() < 1e-12);
 }
 
 #[test]
@@ -42,10 +43,24 @@ fn set_overrides_change_the_geometry() {
     };
     let changed = load(&path, &opts).unwrap();
     let j = |m: &truckdyn::model::Model, n: &str| m.joints[m.joint_index(n).unwrap()].origin;
-    // Inner tie-rod point at rack_length / 2 on the rack.
-    assert!((j(&base, "tie_rod_left_inner").translation.y - 0.40).abs() < 1e-12);
+    // Inner tie-rod point at rack_length / 2 on the rack (P1).
+    assert!((j(&base, "tie_rod_left_inner").translation.y - 0.365).abs() < 1e-12);
     assert!((j(&changed, "tie_rod_left_inner").translation.y - 0.45).abs() < 1e-12);
-    assert!((j(&changed, "rack").translation.z - 0.47).abs() < 1e-12);
+    // P2 moves the steering-arm joint on the knuckle (0.47 m above the road, the lower ball
+    // joint at 0.32 m) and leaves the rack at its height.
+    let outer = |m: &truckdyn::model::Model| {
+        m.closures
+            .iter()
+            .find(|c| c.name == "tie_rod_left_outer")
+            .unwrap()
+            .p_b
+    };
+    assert!((outer(&changed).z - 0.15).abs() < 1e-12);
+    assert!((outer(&base).z - 0.13).abs() < 1e-12);
+    assert_eq!(
+        j(&changed, "rack").translation.z,
+        j(&base, "rack").translation.z
+    );
     // The expansion is plain URDF that loads by itself.
     let text = expand_file(&path, &opts).unwrap().text;
     assert!(!text.contains("xacro:") && !text.contains("${"));

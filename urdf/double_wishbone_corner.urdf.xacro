@@ -1,133 +1,25 @@
 <?xml version="1.0"?>
-<!-- One double-wishbone corner of a heavy-truck individual front suspension (left side):
-     lower and upper wishbones on the chassis, knuckle on the lower ball joint (a tree ball
-     joint) and closed to the upper wishbone by a drake:ball_constraint, wheel on the knuckle,
-     rack on the chassis, tie rod on the rack (Drake universal joint) closed to the steering arm
-     by a second ball constraint, and a coil-over spring-damper.  Mobility: 9 tree DoF − 2 × 3
-     closure constraints = 3 (wheel travel, rack travel, wheel spin).
-     Axes ISO 8855: x forward, y left, z up; origin on the road under the vehicle centre line.
-     Hardpoints are documented in docs/model-format.md. -->
+<!-- One double-wishbone corner of a heavy-truck individual front suspension (left side) on a
+     chassis fixed to the ground: the template urdf/subsystems/double_wishbone.xacro (named
+     hardpoints; the design point of docs/kinematics.md) with its rack. Lower and upper
+     wishbones on the chassis, knuckle on the lower ball joint (a tree ball joint) closed to the
+     upper wishbone by a drake:ball_constraint, wheel on the knuckle, rack on the chassis, tie
+     rod on the rack (Drake universal joint) closed to the steering arm by a second ball
+     constraint, and a coil-over spring (undamped here).  Mobility: 9 tree DoF - 2 x 3 closure
+     constraints = 3 (wheel travel, rack travel, wheel spin).
+     Axes ISO 8855: x forward, y left, z up; origin on the road under the vehicle centre line. -->
 <robot name="double_wishbone_corner"
        xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:drake="http://drake.mit.edu"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
 
-  <!-- Design parameters (m, kg, N/m, N s/m) -->
-  <xacro:property name="wheel_radius" value="0.5"/>
-  <xacro:property name="track" value="2.0"/>
-  <xacro:property name="lca_inner_y" value="0.35"/>
-  <xacro:property name="lca_inner_z" value="0.35"/>
-  <xacro:property name="lbj_y" value="0.85"/>
-  <xacro:property name="lbj_z" value="0.30"/>
-  <xacro:property name="uca_inner_y" value="0.45"/>
-  <xacro:property name="uca_inner_z" value="0.75"/>
-  <xacro:property name="ubj_x" value="-0.03"/>
-  <xacro:property name="ubj_y" value="0.80"/>
-  <xacro:property name="ubj_z" value="0.75"/>
-  <xacro:property name="rack_length" value="0.80"/>
-  <xacro:property name="steering_arm_x" value="-0.25"/>
-  <xacro:property name="steering_arm_y" value="0.85"/>
-  <xacro:property name="steering_arm_joint_z" value="0.45"/>
-  <xacro:property name="spring_k" value="250000"/>
   <xacro:property name="damper_c" value="0"/>
-
-  <xacro:macro name="box_inertial" params="m x y z">
-    <inertial>
-      <mass value="${m}"/>
-      <inertia ixx="${m*(y*y + z*z)/12}" ixy="0" ixz="0" iyy="${m*(x*x + z*z)/12}" iyz="0" izz="${m*(x*x + y*y)/12}"/>
-    </inertial>
-  </xacro:macro>
-
   <link name="chassis">
     <visual><origin xyz="0 0 0.9"/><geometry><box size="1.2 0.8 0.3"/></geometry></visual>
   </link>
-
-  <xacro:macro name="corner" params="side reflect">
-    <!-- Lower wishbone: pivots about the chassis x axis at its inner point. -->
-    <link name="lower_arm_${side}">
-      <xacro:box_inertial m="40" x="0.3" y="${lbj_y - lca_inner_y}" z="0.08"/>
-      <visual><origin xyz="0 ${reflect*(lbj_y - lca_inner_y)/2} ${(lbj_z - lca_inner_z)/2}"/>
-        <geometry><box size="0.3 ${lbj_y - lca_inner_y} 0.05"/></geometry></visual>
-    </link>
-    <joint name="lower_arm_${side}_pivot" type="revolute">
-      <parent link="chassis"/><child link="lower_arm_${side}"/>
-      <origin xyz="0 ${reflect*lca_inner_y} ${lca_inner_z}"/><axis xyz="1 0 0"/>
-      <limit lower="-0.6" upper="0.6" effort="0" velocity="0"/>
-    </joint>
-
-    <link name="upper_arm_${side}">
-      <xacro:box_inertial m="25" x="0.25" y="${ubj_y - uca_inner_y}" z="0.06"/>
-      <visual><origin xyz="${ubj_x/2} ${reflect*(ubj_y - uca_inner_y)/2} 0"/>
-        <geometry><box size="0.25 ${ubj_y - uca_inner_y} 0.04"/></geometry></visual>
-    </link>
-    <joint name="upper_arm_${side}_pivot" type="revolute">
-      <parent link="chassis"/><child link="upper_arm_${side}"/>
-      <origin xyz="0 ${reflect*uca_inner_y} ${uca_inner_z}"/><axis xyz="1 0 0"/>
-      <limit lower="-0.6" upper="0.6" effort="0" velocity="0"/>
-    </joint>
-
-    <!-- Knuckle on the lower ball joint (a tree ball joint, `type="ball"` alias of Drake's). -->
-    <link name="knuckle_${side}">
-      <xacro:box_inertial m="80" x="0.15" y="0.15" z="0.45"/>
-      <visual><origin xyz="0 0 ${(ubj_z - lbj_z)/2}"/><geometry><box size="0.12 0.12 ${ubj_z - lbj_z}"/></geometry></visual>
-    </link>
-    <joint name="lower_ball_${side}" type="ball">
-      <parent link="lower_arm_${side}"/><child link="knuckle_${side}"/>
-      <origin xyz="0 ${reflect*(lbj_y - lca_inner_y)} ${lbj_z - lca_inner_z}"/>
-    </joint>
-    <drake:ball_constraint name="upper_ball_${side}">
-      <drake:ball_constraint_body_A name="upper_arm_${side}"/>
-      <drake:ball_constraint_body_B name="knuckle_${side}"/>
-      <drake:ball_constraint_p_AP value="${ubj_x} ${reflect*(ubj_y - uca_inner_y)} 0"/>
-      <drake:ball_constraint_p_BQ value="${ubj_x} ${reflect*(ubj_y - lbj_y)} ${ubj_z - lbj_z}"/>
-    </drake:ball_constraint>
-
-    <!-- Wheel: frame origin at the wheel centre, y axis the spin axis. -->
-    <link name="wheel_${side}">
-      <inertial><mass value="150"/><inertia ixx="12" ixy="0" ixz="0" iyy="20" iyz="0" izz="12"/></inertial>
-      <visual><origin rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="${wheel_radius}" length="0.3"/></geometry></visual>
-      <collision><origin rpy="1.5707963267948966 0 0"/><geometry><cylinder radius="${wheel_radius}" length="0.3"/></geometry></collision>
-    </link>
-    <joint name="wheel_${side}_spin" type="continuous">
-      <parent link="knuckle_${side}"/><child link="wheel_${side}"/>
-      <origin xyz="0 ${reflect*(track/2 - lbj_y)} ${wheel_radius - lbj_z}"/><axis xyz="0 1 0"/>
-    </joint>
-
-    <!-- Tie rod: universal joint on the rack end (axes normal to the rod), ball at the arm. -->
-    <link name="tie_rod_${side}">
-      <xacro:box_inertial m="5" x="0.03" y="0.03" z="${steering_arm_y - rack_length/2}"/>
-      <visual><origin xyz="0 0 ${(steering_arm_y - rack_length/2)/2}"/>
-        <geometry><cylinder radius="0.015" length="${steering_arm_y - rack_length/2}"/></geometry></visual>
-    </link>
-    <drake:joint name="tie_rod_${side}_inner" type="universal">
-      <parent link="rack"/><child link="tie_rod_${side}"/>
-      <origin xyz="0 ${reflect*rack_length/2} 0" rpy="${-reflect*pi/2} 0 0"/>
-    </drake:joint>
-    <drake:ball_constraint name="tie_rod_${side}_outer">
-      <drake:ball_constraint_body_A name="tie_rod_${side}"/>
-      <drake:ball_constraint_body_B name="knuckle_${side}"/>
-      <drake:ball_constraint_p_AP value="0 0 ${steering_arm_y - rack_length/2}"/>
-      <drake:ball_constraint_p_BQ value="${steering_arm_x} ${reflect*(steering_arm_y - lbj_y)} ${steering_arm_joint_z - lbj_z}"/>
-    </drake:ball_constraint>
-
-    <!-- Coil-over between the lower wishbone and the chassis. -->
-    <truckdyn:spring_damper name="coilover_${side}" stiffness="${spring_k}" damping="${damper_c}">
-      <truckdyn:body_a link="chassis" xyz="0 ${reflect*0.70} 1.0"/>
-      <truckdyn:body_b link="lower_arm_${side}" xyz="0 ${reflect*0.30} 0"/>
-    </truckdyn:spring_damper>
-  </xacro:macro>
-
-  <!-- Steering rack: slides along y at the height of the steering-arm joint. -->
-  <link name="rack">
-    <xacro:box_inertial m="10" x="0.05" y="${rack_length}" z="0.05"/>
-    <visual><geometry><cylinder radius="0.03" length="${rack_length}"/></geometry>
-      <origin rpy="1.5707963267948966 0 0"/></visual>
-  </link>
-  <joint name="rack" type="prismatic">
-    <parent link="chassis"/><child link="rack"/>
-    <origin xyz="${steering_arm_x} 0 ${steering_arm_joint_z}"/><axis xyz="0 1 0"/>
-    <limit lower="-0.1" upper="0.1" effort="0" velocity="0"/>
-  </joint>
-
-  <xacro:corner side="left" reflect="1"/>
+  <xacro:include filename="subsystems/double_wishbone.xacro"/>
+  <xacro:double_wishbone_hardpoints parent="chassis"/>
+  <xacro:steering_rack parent="chassis"/>
+  <xacro:double_wishbone_upper_arm side="left" reflect="1" parent="chassis"/>
+  <xacro:double_wishbone_corner side="left" reflect="1" parent="chassis"/>
 </robot>

@@ -12,12 +12,21 @@
      Design parameters of the thesis: P1 = rack_length (distance between the inner tie-rod
      joints), P2 = steering_arm_joint_z (height of the steering-arm / tie-rod joint above the road).
      Axes ISO 8855: x forward, y left, z up; origin on the road under the vehicle centre line.
-     Hardpoints are documented in docs/model-format.md. -->
+     Hardpoints and the design point: urdf/subsystems/double_wishbone.xacro, docs/kinematics.md. -->
 <robot name="ifs_front_axle"
        xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:drake="http://drake.mit.edu"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
 
+  <!-- The K&C model: the arm-pivot and tie-rod-end bushings declared (compliance sweeps). -->
+  <xacro:property name="bushings" value="true"/>
+  <!-- The laden truck at driving height (the thesis's K&C condition): the coil-overs carry at
+       the design pose what holds each wheel centre against about 32 kN (the tractor's 7.1 t
+       front axle load less 0.6 t unsprung, halved) through the motion ratio of about 0.58;
+       the compliance bump sweep reports the exact design load. The coil-over rate
+       gives the tractor's front wheel rate of about 300 kN/m. -->
+  <xacro:property name="spring_k" value="900000"/>
+  <xacro:property name="coilover_preload" value="55000"/>
   <link name="chassis">
     <visual><origin xyz="0 0 0.9"/><geometry><box size="1.2 0.8 0.3"/></geometry></visual>
   </link>

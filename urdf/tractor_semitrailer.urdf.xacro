@@ -59,8 +59,8 @@
     <xacro:property name="coilover_preload" value="${(m_front_sprung + m_ifs_subframe) * g / 2 / ifs_motion_ratio}"/>
     <xacro:include filename="subsystems/ifs.xacro"/>
     <xacro:ifs_front_axle parent="frame"/>
-    <!-- The rack moves steering_arm_x (the arm's lever behind the kingpin) per radian of steer. -->
-    <xacro:steering_column parent="frame" output="rack" ratio="${steering_arm_x / steering_ratio}" hands="$(arg hands)"/>
+    <!-- The rack moves the steering arm's lever behind the kingpin per radian of steer. -->
+    <xacro:steering_column parent="frame" output="rack" ratio="${(steering_arm_joint_x - lbj_x) / steering_ratio}" hands="$(arg hands)"/>
     <xacro:tyre name="tyre_front_left" link="wheel_left"/>
     <xacro:tyre name="tyre_front_right" link="wheel_right"/>
     <xacro:brake name="brake_front_left" joint="wheel_left_spin" gain="${brake_gain_front}" circuit="tractor"/>

@@ -11,6 +11,11 @@ pub struct ModelArgs {
     /// Override a top-level xacro property: --set name=value (repeatable; SI units).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<Override>,
+    /// A hardpoint table (CSV with columns name, x_m, y_m, z_m; m): each row sets the xacro
+    /// properties NAME_x, NAME_y, NAME_z (applied before --set). `truckdyn model hardpoints`
+    /// writes one.
+    #[arg(long, value_name = "FILE.csv")]
+    pub hardpoints: Option<PathBuf>,
     /// A xacro argument, as ROS's name:=value: --arg name:=value (repeatable; text).
     #[arg(long = "arg", value_name = "NAME:=VALUE")]
     pub arg: Vec<Arg>,
@@ -36,10 +41,10 @@ pub struct ModelArgs {
 }
 
 impl ModelArgs {
-    /// The load options these flags give.
-    pub fn options(&self) -> LoadOptions {
-        LoadOptions {
-            overrides: self.set.clone(),
+    /// The load options these flags give (reads the --hardpoints table).
+    pub fn options(&self) -> crate::error::Result<LoadOptions> {
+        Ok(LoadOptions {
+            overrides: overrides(self.hardpoints.as_deref(), &self.set)?,
             args: self.arg.clone(),
             package_paths: self.package_path.clone(),
             limits: Limits {
@@ -49,6 +54,20 @@ impl ModelArgs {
                 max_output_bytes: self.max_output_bytes,
                 max_file_bytes: self.max_file_bytes,
             },
-        }
+        })
     }
+}
+
+/// The overrides of a hardpoint table (if any) followed by the --set ones (which win).
+pub fn overrides(
+    hardpoints: Option<&std::path::Path>,
+    set: &[Override],
+) -> crate::error::Result<Vec<Override>> {
+    let mut o = match hardpoints {
+        Some(p) => crate::kinematics::hardpoints::read_overrides(p)?,
+        None => Vec::new(),
+    };
+    o.retain(|h| !set.iter().any(|s| s.name == h.name));
+    o.extend(set.iter().cloned());
+    Ok(o)
 }

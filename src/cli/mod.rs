@@ -129,15 +129,31 @@ pub enum ModelTool {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Print the suspension hardpoint table of a model (CSV: name, link, x_m, y_m, z_m; the
+    /// left side, in the named link's frame, m): the `<truckdyn:hardpoint>` points of its
+    /// templates. The table is read back by --hardpoints FILE.csv.
+    Hardpoints {
+        /// Model file.
+        file: PathBuf,
+        /// How the model file is read.
+        #[command(flatten)]
+        load: load_args::ModelArgs,
+        /// Write to this file instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 /// Runs the parsed command.
 pub fn dispatch(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Model { tool } => match tool {
-            ModelTool::Check { file, load } => model::check(&file, &load.options()),
+            ModelTool::Check { file, load } => model::check(&file, &load.options()?),
             ModelTool::Expand { file, load, out } => {
-                model::expand(&file, &load.options(), out.as_deref())
+                model::expand(&file, &load.options()?, out.as_deref())
+            }
+            ModelTool::Hardpoints { file, load, out } => {
+                model::hardpoints(&file, &load.options()?, out.as_deref())
             }
         },
         Command::Run(a) => run::run(&a),

@@ -21,6 +21,20 @@ pub(super) fn expand(file: &Path, opts: &LoadOptions, out: Option<&Path>) -> Res
     super::emit(&ex.text, out)
 }
 
+pub(super) fn hardpoints(file: &Path, opts: &LoadOptions, out: Option<&Path>) -> Result<()> {
+    let m = model::load(file, opts)?;
+    for n in &m.notes {
+        eprintln!("note: {n}");
+    }
+    if m.hardpoints.is_empty() {
+        return Err(crate::error::Error::Input(format!(
+            "{}: the model declares no <truckdyn:hardpoint> (suspension templates do)",
+            m.source
+        )));
+    }
+    super::emit(&crate::kinematics::hardpoints::table_csv(&m), out)
+}
+
 fn fmt3(v: &[f64]) -> String {
     format!("{:.4} {:.4} {:.4}", v[0], v[1], v[2])
 }

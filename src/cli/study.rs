@@ -30,6 +30,10 @@ pub struct StudyArgs {
     /// A fixed override for every variant: --set name=value (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<Override>,
+    /// With --urdf: a hardpoint table (CSV name, x_m, y_m, z_m) fixed for every variant, as
+    /// --set NAME_x=... for each row (before --set and --vary).
+    #[arg(long, value_name = "FILE.csv", requires = "urdf")]
+    pub hardpoints: Option<PathBuf>,
     /// Objective to minimise (repeatable). With --urdf: roll_steer (deg/deg), toe_variation
     /// (deg), bump_steer (deg/m), camber_variation (deg), track_variation (m), ackermann_error
     /// (deg); default roll_steer and toe_variation. With --scene: [SCENE/]COLUMN[:FIGURE], terms
@@ -182,7 +186,7 @@ pub(super) fn run(a: &StudyArgs) -> Result<()> {
     let st = Study {
         text: crate::error::read_file(urdf)?,
         file: urdf.display().to_string(),
-        fixed: a.set.clone(),
+        fixed: super::load_args::overrides(a.hardpoints.as_deref(), &a.set)?,
         vary: a.vary.clone(),
         objectives,
         wheels: (l.trim().into(), r.trim().into(), a.rack.clone()),
@@ -247,7 +251,7 @@ fn run_scenes(a: &StudyArgs, shard: usize, count: usize) -> Result<()> {
         .collect::<Result<Vec<_>>>()?;
     let st = SceneStudy {
         scenes: a.scene.clone(),
-        fixed: a.set.clone(),
+        fixed: super::load_args::overrides(a.hardpoints.as_deref(), &a.set)?,
         vary: a.vary.clone(),
         objectives,
         duration_s: a.duration,

@@ -3,6 +3,9 @@
 //! walk ([`crate::model::forward`]).
 
 pub mod characteristics;
+pub mod compliance;
+pub mod forces;
+pub mod hardpoints;
 pub mod mobility;
 pub mod rig;
 pub mod solver;

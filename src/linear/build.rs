@@ -2,10 +2,11 @@
 
 use super::output::{self, Eval};
 use super::{rows_of, LinearModel};
-use crate::elements::{instantiate, AttachmentState, Environment, ForceElement};
+use crate::elements::{instantiate, Environment, ForceElement};
 use crate::error::{Error, Result};
+use crate::kinematics::forces::{self, Load};
 use crate::kinematics::solver::{Frames, Solver, Target};
-use crate::model::{ElementKind, JointKind, Model};
+use crate::model::{JointKind, Model};
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
 
 /// An input of the linear model.
@@ -156,176 +157,46 @@ impl<'m> Reducer<'m> {
         Ok(())
     }
 
-    /// The attachment state of an element end at velocity `qd` (solver rates).
-    fn attachment(
-        &self,
-        f: &Frames,
-        link: usize,
-        pose: &crate::model::Pose,
-        qd: &DVector<f64>,
-    ) -> AttachmentState {
-        let p = f.link[link] * pose;
-        let jv = self.solver.linear_jacobian(f, link, &p.translation.vector);
-        let jw = self.solver.angular_jacobian(f, link);
-        let v = &jv * qd;
-        let w = &jw * qd;
-        AttachmentState {
-            pose: p,
-            linvel: Vector3::new(v[0], v[1], v[2]),
-            angvel: Vector3::new(w[0], w[1], w[2]),
-        }
-    }
-
     /// The coordinate and rate of one-DoF joint `j` at solver rates `qd`.
     pub(super) fn joint_state(&self, f: &Frames, j: usize, qd: &DVector<f64>) -> (f64, f64) {
-        let jt = &self.model.joints[j];
-        let q =
-            crate::model::forward::joint_coordinates(jt, &f.link[jt.parent], &f.link[jt.child])[0];
-        let axis = f.joint[j].rotation * jt.axis;
-        let rel = if jt.kind == JointKind::Prismatic {
-            let x = f.link[jt.child].translation.vector;
-            self.solver.linear_jacobian(f, jt.child, &x)
-                - self.solver.linear_jacobian(f, jt.parent, &x)
-        } else {
-            self.solver.angular_jacobian(f, jt.child) - self.solver.angular_jacobian(f, jt.parent)
-        };
-        let v = rel * qd;
-        (q, axis.dot(&Vector3::new(v[0], v[1], v[2])))
+        forces::joint_state(&self.solver, f, j, qd)
     }
 
     /// Generalised forces Q (n) at the current configuration, rates `qd` and inputs `u`.
     pub fn forces(&mut self, qd: &DVector<f64>, inputs: &[(LinearInput, f64)]) -> DVector<f64> {
-        let f = self.solver.frames();
-        let mut q = DVector::zeros(self.n);
-        let add = |q: &mut DVector<f64>,
-                   link: usize,
-                   p: &Vector3<f64>,
-                   force: &Vector3<f64>,
-                   torque: &Vector3<f64>,
-                   s: &Solver| {
-            let jv = s.linear_jacobian(&f, link, p);
-            let jw = s.angular_jacobian(&f, link);
-            *q += jv.transpose() * DVector::from_column_slice(force.as_slice())
-                + jw.transpose() * DVector::from_column_slice(torque.as_slice());
-        };
-        for (l, link) in self.model.links.iter().enumerate() {
-            if let Some(i) = link.inertial {
-                let com = (f.link[l] * i.origin).translation.vector;
-                let w = self.gravity * i.mass;
-                add(&mut q, l, &com, &w, &Vector3::zeros(), &self.solver);
-            }
-        }
-        for (e, spec) in self.model.elements.iter().enumerate() {
-            if matches!(spec.kind, ElementKind::SemiActiveDamper(_)) {
-                continue; // its command input is the whole force (below)
-            }
-            if let ElementKind::JointCoupling { input, output, .. } = spec.kind {
-                let si = self.joint_state(&f, input, qd);
-                let so = self.joint_state(&f, output, qd);
-                if let Some((ei, eo)) = self.elements[e].evaluate_joints(si, so, 0.0) {
-                    for (j, effort) in [(input, ei), (output, eo)] {
-                        let jt = &self.model.joints[j];
-                        let axis = f.joint[j].rotation * jt.axis * effort;
-                        let at = f.link[jt.child].translation.vector;
-                        let (force, torque) = if jt.kind == JointKind::Prismatic {
-                            (axis, Vector3::zeros())
-                        } else {
-                            (Vector3::zeros(), axis)
-                        };
-                        add(&mut q, jt.child, &at, &force, &torque, &self.solver);
-                        add(&mut q, jt.parent, &at, &(-force), &(-torque), &self.solver);
-                    }
-                }
-                continue;
-            }
-            let sa = self.attachment(&f, spec.a.link, &spec.a.pose, qd);
-            let sb = self.attachment(&f, spec.b.link, &spec.b.pose, qd);
-            let w = self.elements[e].evaluate(&sa, &sb, 0.0);
-            let (pa, pb) = (sa.pose.translation.vector, sb.pose.translation.vector);
-            let r = w.reaction(&pa, &pb);
-            add(&mut q, spec.b.link, &pb, &w.force, &w.torque, &self.solver);
-            add(&mut q, spec.a.link, &pa, &r.force, &r.torque, &self.solver);
-        }
-        for (inp, u) in inputs {
-            if *u == 0.0 {
-                continue;
-            }
-            match inp {
-                LinearInput::Command(e) => {
-                    let spec = &self.model.elements[*e];
-                    let pa = (f.link[spec.a.link] * spec.a.pose).translation.vector;
-                    let pb = (f.link[spec.b.link] * spec.b.pose).translation.vector;
-                    let d = pb - pa;
-                    let e_ab = d / d.norm().max(1e-12);
-                    // The damper force u (positive as c·v) resists extension: −u e on B.
-                    add(
-                        &mut q,
-                        spec.b.link,
-                        &pb,
-                        &(-e_ab * *u),
-                        &Vector3::zeros(),
-                        &self.solver,
-                    );
-                    add(
-                        &mut q,
-                        spec.a.link,
-                        &pa,
-                        &(e_ab * *u),
-                        &Vector3::zeros(),
-                        &self.solver,
-                    );
-                }
-                LinearInput::Force {
-                    link,
-                    point,
-                    direction,
-                } => {
-                    let p = (f.link[*link] * point).coords;
-                    add(
-                        &mut q,
-                        *link,
-                        &p,
-                        &(direction * *u),
-                        &Vector3::zeros(),
-                        &self.solver,
-                    );
-                }
-                LinearInput::Torque(j) => {
-                    let jt = &self.model.joints[*j];
-                    let axis = f.joint[*j].rotation * jt.axis;
-                    let t = axis * *u;
-                    add(
-                        &mut q,
-                        jt.child,
-                        &Vector3::zeros(),
-                        &Vector3::zeros(),
-                        &t,
-                        &self.solver,
-                    );
-                    add(
-                        &mut q,
-                        jt.parent,
-                        &Vector3::zeros(),
-                        &Vector3::zeros(),
-                        &(-t),
-                        &self.solver,
-                    );
-                }
-                LinearInput::LinkTorque { link, axis } => {
-                    let t = f.link[*link].rotation * axis * *u;
-                    add(
-                        &mut q,
-                        *link,
-                        &Vector3::zeros(),
-                        &Vector3::zeros(),
-                        &t,
-                        &self.solver,
-                    );
-                }
-                LinearInput::Joint(_) => {}
-            }
-        }
-        q
+        let loads: Vec<(Load, f64)> = inputs
+            .iter()
+            .filter_map(|(inp, u)| {
+                let l = match inp {
+                    LinearInput::Command(e) => Load::ElementForce(*e),
+                    LinearInput::Force {
+                        link,
+                        point,
+                        direction,
+                    } => Load::Force {
+                        link: *link,
+                        point: *point,
+                        direction: *direction,
+                    },
+                    LinearInput::Torque(j) => Load::JointTorque(*j),
+                    LinearInput::LinkTorque { link, axis } => Load::LinkTorque {
+                        link: *link,
+                        axis: *axis,
+                    },
+                    LinearInput::Joint(_) => return None,
+                };
+                Some((l, *u))
+            })
+            .collect();
+        forces::generalised_forces(
+            self.model,
+            &self.solver,
+            &mut self.elements,
+            &self.gravity,
+            qd,
+            &loads,
+            true,
+        )
     }
 
     /// The reduced forces Tᵀ Q at rates `qd` and inputs `u`.

@@ -61,6 +61,7 @@ pub(super) fn read(src: &Src, model: &mut Model) -> Result<()> {
             (Some("drake"), "linear_bushing_rpy") => drake_bushing(src, model, n)?,
             (Some("drake"), other) => ignored.push(format!("drake:{other}")),
             (Some("truckdyn"), "frame") => {}
+            (Some("truckdyn"), "hardpoint") => hardpoint(src, model, n)?,
             (Some("truckdyn"), "tyre") => tyre(src, model, n)?,
             (Some("truckdyn"), "steering_gear" | "joint_coupling" | "brake") => gears.push(n),
             (Some("truckdyn"), t) if ELEMENT_TAGS.contains(&t) => element(src, model, n)?,
@@ -80,7 +81,7 @@ pub(super) fn read(src: &Src, model: &mut Model) -> Result<()> {
                     src,
                     n,
                     format!(
-                        "unknown truckdyn element `truckdyn:{t}` (known: frame, {})",
+                        "unknown truckdyn element `truckdyn:{t}` (known: frame, hardpoint, {})",
                         ELEMENT_TAGS.join(", ")
                     ),
                 ))
@@ -167,6 +168,29 @@ fn drake_joint(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
         axis,
         limits: None,
         mimic: None,
+        at: src.loc(n),
+    });
+    Ok(())
+}
+
+/// `<truckdyn:hardpoint name="..." link="..." xyz="x y z"/>`: a named design point.
+fn hardpoint(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
+    only_attrs(src, n, &["name", "link", "xyz"])?;
+    let name = req(src, n, "name")?.to_string();
+    validate::unique(
+        src,
+        n,
+        "hardpoint",
+        &name,
+        model.hardpoints.iter().map(|h| &h.name),
+    )?;
+    let link = validate::link_ref(src, model, n, req(src, n, "link")?, "link")?;
+    let v =
+        attr::numbers(src, n, "xyz", 3)?.ok_or_else(|| err(src, n, "missing attribute `xyz`"))?;
+    model.hardpoints.push(super::Hardpoint {
+        name,
+        link,
+        point: Point3::new(v[0], v[1], v[2]),
         at: src.loc(n),
     });
     Ok(())

@@ -47,6 +47,8 @@ pub struct Model {
     pub closures: Vec<BallConstraint>,
     /// Named frames (`truckdyn:frame`).
     pub frames: Vec<Frame>,
+    /// Suspension hardpoints (`truckdyn:hardpoint`), in declaration order.
+    pub hardpoints: Vec<Hardpoint>,
     /// Force elements declared beside the links (`truckdyn:*`).
     pub elements: Vec<ElementSpec>,
     /// Index of the root link (fixed to the ground).
@@ -238,6 +240,23 @@ pub struct Frame {
     pub link: usize,
     /// Its pose in the link frame.
     pub pose: Pose,
+}
+
+/// A named suspension hardpoint (`<truckdyn:hardpoint name= link= xyz=>`): a design point of a
+/// suspension template, given for the left side in the frame of `link` (the chassis). By
+/// convention the template takes it from the three xacro properties `NAME_x`, `NAME_y`,
+/// `NAME_z`, so a hardpoint table can be read back as property overrides
+/// ([`crate::kinematics::hardpoints`]).
+#[derive(Debug, Clone)]
+pub struct Hardpoint {
+    /// Hardpoint name (`lca_front`, `ubj`, ...).
+    pub name: String,
+    /// The link whose frame the coordinates are in.
+    pub link: usize,
+    /// Coordinates, m.
+    pub point: Point3<f64>,
+    /// Where it is declared.
+    pub at: Location,
 }
 
 /// Where a force element attaches: a frame fixed to a link.

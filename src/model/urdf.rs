@@ -237,6 +237,7 @@ pub(super) fn standard_part(src: &Src) -> Result<Model> {
         joints: Vec::new(),
         closures: Vec::new(),
         frames: Vec::new(),
+        hardpoints: Vec::new(),
         elements: Vec::new(),
         root: 0,
         order: Vec::new(),
