@@ -5,6 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::path::PathBuf;
 use truckdyn::kinematics::characteristics::Axle;
+use truckdyn::kinematics::compliance::{compliance_sweep, ComplianceKind};
 use truckdyn::kinematics::sweep::{points, sweep, SweepKind};
 use truckdyn::model::{load, load_str, LoadOptions};
 use truckdyn::sim::{Simulation, SolverSettings};
@@ -68,6 +69,15 @@ fn bench(c: &mut Criterion) {
     let travel = points(-0.1, 0.1, 0.01).unwrap();
     c.bench_function("ifs_bump_sweep_21_points", |b| {
         b.iter(|| black_box(sweep(&ifs, &axle, SweepKind::Bump, &travel, 3.8).unwrap()))
+    });
+    // The compliance bump sweep (issue 18: 21 points under 20 ms): the design load, then 21
+    // static equilibria of the bushing-released axle, each with the rigid linkage beside it.
+    let (_, rig) = compliance_sweep(&ifs, &axle, ComplianceKind::Bump, &[30e3]).unwrap();
+    let f0 = rig.design_load[0];
+    let forces = points(0.5 * f0, 1.5 * f0, 0.05 * f0).unwrap();
+    assert_eq!(forces.len(), 21);
+    c.bench_function("ifs_compliance_bump_sweep_21_points", |b| {
+        b.iter(|| black_box(compliance_sweep(&ifs, &axle, ComplianceKind::Bump, &forces).unwrap()))
     });
     c.bench_function("double_wishbone_load_and_build_world", |b| {
         b.iter(|| {

@@ -201,3 +201,67 @@ fn the_shipped_ifs_design_point_is_as_documented() {
         col("roll_centre_height_m")
     );
 }
+
+fn study(objectives: &[&str], vary: &[&str]) -> truckdyn::kinematics::study::Study {
+    truckdyn::kinematics::study::Study {
+        text: std::fs::read_to_string(common::repo("urdf/ifs_front_axle.urdf.xacro")).unwrap(),
+        file: common::repo("urdf/ifs_front_axle.urdf.xacro")
+            .display()
+            .to_string(),
+        fixed: vec![],
+        vary: vary.iter().map(|v| v.parse().unwrap()).collect(),
+        objectives: objectives.iter().map(|s| s.to_string()).collect(),
+        wheels: ("wheel_left".into(), "wheel_right".into(), "rack".into()),
+    }
+}
+
+#[test]
+fn hardpoint_sensitivities_match_the_kingpin_closed_form() {
+    // KPI = atan(Δy/Δz), caster = atan(Δx/Δz) with Δy = lbj_y − ubj_y, Δz = ubj_z − lbj_z,
+    // Δx = lbj_x − ubj_x: ∂KPI/∂ubj_y = −Δz/(Δy² + Δz²), ∂KPI/∂ubj_z = −Δy/(Δy² + Δz²),
+    // ∂caster/∂lbj_x = Δz/(Δx² + Δz²) (rad/m; here in deg/m). Central differences of ±1 mm
+    // carry an O(h²) error of about 1e-5 relative.
+    let st = study(&["kpi", "caster"], &[]);
+    let params: Vec<(String, f64)> = [("ubj_y", 0.815), ("ubj_z", 0.72), ("lbj_x", 0.0)]
+        .iter()
+        .map(|(n, v)| (n.to_string(), *v))
+        .collect();
+    let rows = st.sensitivity(&params, 1e-3);
+    let (dx, dy, dz) = (0.025f64, 0.055f64, 0.40f64);
+    let deg = 180.0 / std::f64::consts::PI;
+    let expect = [
+        (0, 0, -dz / (dy * dy + dz * dz) * deg),
+        (1, 0, -dy / (dy * dy + dz * dz) * deg),
+        (2, 1, dz / (dx * dx + dz * dz) * deg),
+    ];
+    for (row, obj, e) in expect {
+        let g = rows[row].gradient[obj];
+        assert_eq!(rows[row].status, "ok");
+        assert!(
+            (g / e - 1.0).abs() < 1e-4,
+            "{}: {g} vs {e}",
+            rows[row].property
+        );
+    }
+}
+
+#[test]
+fn the_constrained_optimum_sits_on_the_active_constraint() {
+    // Minimise the scrub radius over the lower ball joint's y: moving it out shrinks the scrub
+    // radius but inclines the kingpin more, so with KPI ≤ 9° the optimum is where KPI = 9°:
+    // lbj_y = ubj_y + (ubj_z − lbj_z) tan 9° = 0.815 + 0.40 tan 9°.
+    let st = study(&["scrub_radius"], &["lbj_y=0.85:0.90:3"]);
+    let opt = st
+        .optimize(&[("kpi".to_string(), 5.0, 9.0)], 200)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let best = opt.best.expect("a feasible optimum");
+    let expected = 0.815 + 0.40 * 9f64.to_radians().tan();
+    assert!(
+        (best.params[0] - expected).abs() < 1e-5,
+        "lbj_y {} vs {expected} ({})",
+        best.params[0],
+        opt.status
+    );
+    assert!(best.objectives[1] <= 9.0 && best.objectives[1] > 8.999);
+    assert!(best.objectives[0] < opt.start.objectives[0]);
+}

@@ -59,12 +59,28 @@ pub struct StudyArgs {
     /// Evaluate shard I of N (variants with index % N == I), e.g. 0/4.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// With --scene: instead of the grid, minimise the first objective by Nelder–Mead over the
-    /// box of the --vary ranges (FROM and TO bound each property, the start is its middle grid
-    /// value); prints the start and the optimum with every objective; --out writes
-    /// optimize.csv (every evaluation).
-    #[arg(long, requires = "scene")]
+    /// Instead of the grid, minimise the first objective over the box of the --vary ranges
+    /// (FROM and TO bound each property, the start is its middle grid value): with --scene by
+    /// Nelder–Mead, with --urdf by COBYLA subject to the --constraint windows; prints the
+    /// start and the optimum with every objective; --out writes optimize.csv (every
+    /// evaluation).
+    #[arg(long)]
     pub optimize: bool,
+    /// With --urdf --optimize: keep a quantity within LO:HI (repeatable; any objective name,
+    /// e.g. roll_centre_height=0.15:0.30 in m, kpi=7:9 in deg).
+    #[arg(long, value_name = "NAME=LO:HI", requires = "optimize")]
+    pub constraint: Vec<String>,
+    /// With --urdf: instead of the grid, the sensitivity of every objective to every hardpoint
+    /// coordinate of the model (or to the --vary properties at their middle grid values):
+    /// central differences of ±--step; prints property, value and d(objective)/d(property)
+    /// (objective unit per property unit: per m for hardpoints); --out writes
+    /// sensitivity.csv.
+    #[arg(long, requires = "urdf", conflicts_with = "optimize")]
+    pub sensitivity: bool,
+    /// With --sensitivity: the finite-difference step, in the properties' unit (m for
+    /// hardpoints).
+    #[arg(long, default_value_t = 1e-3)]
+    pub step: f64,
     /// With --optimize: the largest number of scene evaluations.
     #[arg(long, default_value_t = 200)]
     pub max_evals: usize,
@@ -191,6 +207,12 @@ pub(super) fn run(a: &StudyArgs) -> Result<()> {
         objectives,
         wheels: (l.trim().into(), r.trim().into(), a.rack.clone()),
     };
+    if a.sensitivity {
+        return sensitivity(a, &st);
+    }
+    if a.optimize {
+        return optimize_kinematic(a, &st);
+    }
     st.check()?;
     let total = (0..st.size()).filter(|i| i % count == shard).count();
     let bar = indicatif::ProgressBar::with_draw_target(
@@ -216,6 +238,134 @@ pub(super) fn run(a: &StudyArgs) -> Result<()> {
         Some(dir) => write(dir, &names, &st.objectives, &vs),
         None => super::emit(&study::to_csv(&names, &st.objectives, &vs), None),
     }
+}
+
+/// `--sensitivity`: the gradient table.
+fn sensitivity(a: &StudyArgs, st: &Study) -> Result<()> {
+    st.check_objectives()?;
+    if !(a.step > 0.0 && a.step.is_finite()) {
+        return Err(Error::Input(format!("--step {} must be positive", a.step)));
+    }
+    let params: Vec<(String, f64)> = if st.vary.is_empty() {
+        let m = st.base_model()?;
+        if m.hardpoints.is_empty() {
+            return Err(Error::Input(format!(
+                "{}: no <truckdyn:hardpoint> to perturb; name the properties with --vary",
+                m.source
+            )));
+        }
+        m.hardpoints
+            .iter()
+            .flat_map(|h| {
+                ["x", "y", "z"]
+                    .into_iter()
+                    .zip([h.point.x, h.point.y, h.point.z])
+                    .map(|(ax, v)| (format!("{}_{ax}", h.name), v))
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    } else {
+        st.vary
+            .iter()
+            .map(|v| (v.name.clone(), v.values[v.values.len() / 2]))
+            .collect()
+    };
+    let t0 = std::time::Instant::now();
+    let rows = st.sensitivity(&params, a.step);
+    eprintln!(
+        "sensitivity of {} objective(s) to {} properties (±{} central differences) in {:.2} s",
+        st.objectives.len(),
+        rows.len(),
+        a.step,
+        t0.elapsed().as_secs_f64()
+    );
+    let mut csv = String::from("property,value");
+    for o in &st.objectives {
+        csv.push_str(&format!(",d_{o}"));
+    }
+    csv.push_str(",status\n");
+    for r in &rows {
+        csv.push_str(&format!("{},{}", r.property, r.value));
+        for g in &r.gradient {
+            if g.is_finite() {
+                csv.push_str(&format!(",{g:.6e}"));
+            } else {
+                csv.push(',');
+            }
+        }
+        csv.push_str(&format!(",{}\n", r.status));
+    }
+    match &a.out {
+        Some(dir) => {
+            super::create_dir(dir)?;
+            super::emit(&csv, Some(&dir.join("sensitivity.csv")))?;
+            eprintln!("wrote {}", dir.join("sensitivity.csv").display());
+            Ok(())
+        }
+        None => super::emit(&csv, None),
+    }
+}
+
+/// `--urdf --optimize`: COBYLA with the constraint windows.
+fn optimize_kinematic(a: &StudyArgs, st: &Study) -> Result<()> {
+    let mut cons = Vec::new();
+    for c in &a.constraint {
+        let bad = || Error::Input(format!("--constraint {c}: expected NAME=LO:HI"));
+        let (n, r) = c.split_once('=').ok_or_else(bad)?;
+        let (lo, hi) = r.split_once(':').ok_or_else(bad)?;
+        let (lo, hi): (f64, f64) = (
+            lo.trim().parse().map_err(|_| bad())?,
+            hi.trim().parse().map_err(|_| bad())?,
+        );
+        if !(lo.is_finite() && hi.is_finite()) {
+            return Err(bad());
+        }
+        cons.push((n.trim().to_string(), lo, hi));
+    }
+    let t0 = std::time::Instant::now();
+    let opt = st.optimize(&cons, a.max_evals)?;
+    eprintln!(
+        "COBYLA on `{}` with {} constraint(s): {} evaluations in {:.2} s ({})",
+        st.objectives[0],
+        cons.len(),
+        opt.history.len(),
+        t0.elapsed().as_secs_f64(),
+        opt.status
+    );
+    let params: Vec<String> = st.vary.iter().map(|v| v.name.clone()).collect();
+    let Some(best) = &opt.best else {
+        return Err(Error::Computation(format!(
+            "no evaluated variant meets the constraints ({} evaluations)",
+            opt.history.len()
+        )));
+    };
+    let mut t = String::new();
+    use std::fmt::Write;
+    let w = params
+        .iter()
+        .chain(&opt.names)
+        .map(|n| n.len())
+        .max()
+        .unwrap_or(8)
+        .max(8);
+    let _ = writeln!(t, "{:<w$}  {:>14}  {:>14}", "", "start", "optimum");
+    for (i, n) in params.iter().chain(&opt.names).enumerate() {
+        let (s0, s1) = if i < params.len() {
+            (opt.start.params[i], best.params[i])
+        } else {
+            let k = i - params.len();
+            (opt.start.objectives[k], best.objectives[k])
+        };
+        let _ = writeln!(t, "{n:<w$}  {s0:>14.6e}  {s1:>14.6e}");
+    }
+    print!("{t}");
+    if let Some(dir) = &a.out {
+        super::create_dir(dir)?;
+        let csv = study::to_csv(&params, &opt.names, &opt.history);
+        super::emit(&csv, Some(&dir.join("optimize.csv")))?;
+        eprintln!("wrote {}", dir.join("optimize.csv").display());
+    }
+    Ok(())
 }
 
 /// `--shard I/N` → (I, N); (0, 1) without it.

@@ -14,8 +14,9 @@
 //! Q(q) + G(q)ᵀ λ = 0, c(q) = 0, Q the generalised forces of the elements and loads
 //! ([`super::forces`]), by Newton's method on the KKT system with the Jacobian ∂(Q + Gᵀλ)/∂q
 //! from forward differences (kept while the residual falls tenfold per step, rebuilt
-//! otherwise), minimum-norm steps (truncated SVD, 1e-10 relative): idle freedoms (a tie rod's
-//! spin between two ball ends) and redundant constraints do not move. Converged when every generalised force is below
+//! otherwise); the Newton matrix carries a 1e-6 relative stiffness on every coordinate so
+//! that idle freedoms (a tie rod's spin between two ball ends) do not move (the equations are
+//! unchanged: the solution stays exact), with a truncated SVD for redundant constraints. Converged when every generalised force is below
 //! 1e-9 of the largest force in the problem and every constraint below 1e-12 m.
 //!
 //! **Axle sweeps** ([`compliance_sweep`]): the chassis fixed, the rack and the wheel spins held
@@ -114,6 +115,29 @@ fn residual(
     );
     let (c, g) = s.constraints(targets);
     (q + g.transpose() * lambda, c, g)
+}
+
+/// Q + Gᵀλ alone (for the finite differences: no constraint Jacobian is formed).
+fn force_residual(
+    model: &Model,
+    elements: &mut [Box<dyn ForceElement>],
+    s: &Solver,
+    loads: &[(Load, f64)],
+    targets: &[Target],
+    lambda: &DVector<f64>,
+) -> DVector<f64> {
+    let n = s.dofs();
+    let mut q = generalised_forces(
+        model,
+        s,
+        elements,
+        &Vector3::zeros(),
+        &DVector::zeros(n),
+        loads,
+        false,
+    );
+    s.add_constraint_forces(&s.frames(), targets, lambda, &mut q);
+    q
 }
 
 /// A static-equilibrium solver on a (compliance) model.
@@ -217,7 +241,9 @@ impl<'m> StaticSolver<'m> {
             if it == self.max_iterations {
                 break;
             }
-            let norm = rf / tol_f + rc / 1e-12;
+            // The constraint rows G are exact at every step; the force Jacobian is kept while
+            // the force residual falls tenfold per step.
+            let norm = rf;
             if self.jacobian.is_none() || norm > 0.1 * last {
                 self.jacobian = Some(self.jacobian_at(loads, targets, &r));
             }
@@ -235,16 +261,30 @@ impl<'m> StaticSolver<'m> {
             let mut rhs = DVector::zeros(n + m);
             rhs.rows_mut(0, n).copy_from(&(-&r));
             rhs.rows_mut(n, m).copy_from(&(-&c * sc));
-            // Minimum-norm step (truncated SVD): idle freedoms and redundant constraints
-            // get no component.
-            let svd = kkt.svd(true, true);
-            let tol = 1e-10 * svd.singular_values.max().max(1e-300);
-            let step = svd.solve(&rhs, tol).ok().map(|mut x| {
-                for k in 0..m {
-                    x[n + k] *= sc;
-                }
-                x
+            // A 1e-6 relative stiffness on every coordinate keeps idle freedoms (a tie rod's
+            // spin) from taking the residual's noise as a step; it changes the Newton matrix,
+            // not the equations, so the solution is exact. LU first; a truncated SVD (minimum
+            // norm) when the constraints are redundant.
+            let reg = 1e-6 * sc;
+            for i in 0..n {
+                kkt[(i, i)] -= reg;
+            }
+            let solved = kkt.clone().lu().solve(&rhs).filter(|x| {
+                x.iter().all(|v| v.is_finite())
+                    && (&kkt * x - &rhs).amax() <= 1e-8 * rhs.amax().max(1e-300)
             });
+            let step = solved
+                .or_else(|| {
+                    let svd = kkt.svd(true, true);
+                    let tol = 1e-10 * svd.singular_values.max().max(1e-300);
+                    svd.solve(&rhs, tol).ok()
+                })
+                .map(|mut x| {
+                    for k in 0..m {
+                        x[n + k] *= sc;
+                    }
+                    x
+                });
             let Some(step) = step else { break };
             let dq = step.rows(0, n).into_owned();
             let big = dq.amax();
@@ -278,7 +318,7 @@ impl<'m> StaticSolver<'m> {
             e[i] = h;
             s.displace(&e, 1.0);
             e[i] = 0.0;
-            let (ri, _, _) = residual(self.model, &mut self.elements, &s, loads, targets, &lambda);
+            let ri = force_residual(self.model, &mut self.elements, &s, loads, targets, &lambda);
             jac.set_column(i, &((ri - r) / h));
         }
         jac

@@ -44,6 +44,9 @@ pub fn attachment(
     qd: &DVector<f64>,
 ) -> AttachmentState {
     let p = f.link[link] * pose;
+    if qd.iter().all(|v| *v == 0.0) {
+        return AttachmentState::at_rest(p);
+    }
     let jv = solver.linear_jacobian(f, link, &p.translation.vector);
     let jw = solver.angular_jacobian(f, link);
     let v = &jv * qd;
@@ -99,10 +102,7 @@ pub fn generalised_forces(
                p: &Vector3<f64>,
                force: &Vector3<f64>,
                torque: &Vector3<f64>| {
-        let jv = solver.linear_jacobian(&f, link, p);
-        let jw = solver.angular_jacobian(&f, link);
-        *q += jv.transpose() * DVector::from_column_slice(force.as_slice())
-            + jw.transpose() * DVector::from_column_slice(torque.as_slice());
+        solver.add_wrench(&f, link, p, force, torque, q);
     };
     if gravity.norm() > 0.0 {
         for (l, link) in model.links.iter().enumerate() {

@@ -231,6 +231,98 @@ impl<'m> Solver<'m> {
         jac
     }
 
+    /// Adds the generalised forces of a force `force` at world point `p` of `link` and a torque
+    /// `torque` on it (both world) to `q`: Jᵥ(p)ᵀ F + J_ωᵀ T, accumulated joint by joint along
+    /// the link's chain without forming the Jacobians.
+    pub fn add_wrench(
+        &self,
+        f: &Frames,
+        link: usize,
+        p: &Vector3<f64>,
+        force: &Vector3<f64>,
+        torque: &Vector3<f64>,
+        q: &mut DVector<f64>,
+    ) {
+        for &j in &self.chain[link] {
+            let jt = &self.model.joints[j];
+            let fj = &f.joint[j];
+            let r = p - fj.translation.vector;
+            let col = self.offset[j];
+            let rot_dof = |w: Vector3<f64>, r: &Vector3<f64>| w.cross(r).dot(force) + w.dot(torque);
+            match self.state[j] {
+                JState::Scalar(_) => {
+                    let a = fj.rotation * jt.axis;
+                    q[col] += if jt.kind == JointKind::Prismatic {
+                        a.dot(force)
+                    } else {
+                        rot_dof(a, &r)
+                    };
+                }
+                JState::Rot(_) => {
+                    for k in 0..3 {
+                        q[col + k] += rot_dof(fj.rotation * Vector3::ith(k, 1.0), &r);
+                    }
+                }
+                JState::Uni(a, _) => {
+                    let w1 = fj.rotation * Vector3::x();
+                    let w2 = fj.rotation
+                        * (UnitQuaternion::from_scaled_axis(Vector3::x() * a) * Vector3::y());
+                    q[col] += rot_dof(w1, &r);
+                    q[col + 1] += rot_dof(w2, &r);
+                }
+                JState::Free(_, _) => {
+                    let rc = p - f.link[jt.child].translation.vector;
+                    for k in 0..3 {
+                        let e = fj.rotation * Vector3::ith(k, 1.0);
+                        q[col + k] += e.dot(force);
+                        q[col + 3 + k] += rot_dof(e, &rc);
+                    }
+                }
+                JState::Fixed => {}
+            }
+        }
+    }
+
+    /// Adds Gᵀ λ to `q`: the generalised forces of the multipliers `lambda` of the closures,
+    /// the mimics and `targets`, in the row order of [`Solver::constraints`] (a closure's three
+    /// multipliers are a force on A at its point and the opposite force on B at its point).
+    pub fn add_constraint_forces(
+        &self,
+        f: &Frames,
+        targets: &[Target],
+        lambda: &DVector<f64>,
+        q: &mut DVector<f64>,
+    ) {
+        let m = self.model;
+        let zero = Vector3::zeros();
+        let mut row = 0;
+        for c in &m.closures {
+            let l = Vector3::new(lambda[row], lambda[row + 1], lambda[row + 2]);
+            let pa = (f.link[c.body_a] * Point3::from(c.p_a.coords)).coords;
+            let pb = (f.link[c.body_b] * Point3::from(c.p_b.coords)).coords;
+            self.add_wrench(f, c.body_a, &pa, &l, &zero, q);
+            self.add_wrench(f, c.body_b, &pb, &(-l), &zero, q);
+            row += 3;
+        }
+        for (j, jt) in m.joints.iter().enumerate() {
+            if let Some(mm) = jt.mimic {
+                q[self.offset[j]] += lambda[row];
+                q[self.offset[mm.joint]] -= mm.multiplier * lambda[row];
+                row += 1;
+            }
+        }
+        for t in targets {
+            match *t {
+                Target::LinkZ { link, .. } => {
+                    let p = f.link[link].translation.vector;
+                    self.add_wrench(f, link, &p, &(Vector3::z() * lambda[row]), &zero, q);
+                }
+                Target::Joint { joint, .. } => q[self.offset[joint]] += lambda[row],
+            }
+            row += 1;
+        }
+    }
+
     /// World (root-frame) poses of all links.
     pub fn poses(&self) -> Vec<Pose> {
         self.frames().link

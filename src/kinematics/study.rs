@@ -75,16 +75,69 @@ pub const OBJECTIVES: &[(&str, &str)] = &[
         "ackermann_error",
         "max |Ackermann error| over the steer sweep, deg",
     ),
+    (
+        "lateral_force_steer",
+        "|left wheel's lateral-force compliance steer| at the design load, deg/kN",
+    ),
+    (
+        "brake_steer",
+        "|left wheel's braking-force compliance steer| at the design load, deg/kN",
+    ),
+    (
+        "roll_centre_height",
+        "roll-centre height above the road at design, m (for --constraint)",
+    ),
+    (
+        "kpi",
+        "left kingpin inclination at design, deg (for --constraint)",
+    ),
+    ("caster", "left caster at design, deg (for --constraint)"),
+    (
+        "scrub_radius",
+        "left scrub radius at design, m (for --constraint)",
+    ),
 ];
 
 /// Sweeps used by the objectives: bump −0.1…0.1 m by 0.02 m, roll −3…3° by 1°, steer
-/// −0.08…0.08 m by 0.02 m.
+/// −0.08…0.08 m by 0.02 m; the compliance steers from a compliance sweep (lateral or
+/// braking force ±2 kN at the design load); the design figures from the characteristics at
+/// the design pose.
+/// With `signed`, the gradient objectives (bump, roll and compliance steer) keep their sign
+/// (for sensitivities: the derivative of an absolute value is undefined at its zero).
 fn objective(
     name: &str,
     model: &crate::model::Model,
     axle: &Axle,
     cache: &mut Vec<(SweepKind, super::sweep::SweepTable)>,
+    signed: bool,
 ) -> Result<f64> {
+    let abs = |v: f64| if signed { v } else { v.abs() };
+    use super::compliance::{compliance_sweep, ComplianceKind};
+    match name {
+        "lateral_force_steer" | "brake_steer" => {
+            let kind = if name == "brake_steer" {
+                ComplianceKind::Braking
+            } else {
+                ComplianceKind::Lateral
+            };
+            let (t, _) = compliance_sweep(model, axle, kind, &[-2000.0, 2000.0])?;
+            return Ok(abs(t.gradient("toe_left_deg").unwrap_or(0.0) * 1000.0));
+        }
+        "roll_centre_height" | "kpi" | "caster" | "scrub_radius" => {
+            let mut s = super::solver::Solver::new(model);
+            s.solve(&axle.targets([0.0, 0.0], 0.0)).map_err(|e| {
+                Error::Computation(format!("{}: design position: {e}", model.source))
+            })?;
+            let c = super::characteristics::evaluate(&s, axle, [0.0, 0.0], 0.0)?;
+            return Ok(match name {
+                "roll_centre_height" => c.roll_centre_z,
+                "kpi" => c.kpi[0],
+                "caster" => c.caster[0],
+                _ => c.scrub[0],
+            });
+        }
+        _ => {}
+    }
     let kind = match name {
         "roll_steer" => SweepKind::Roll,
         "ackermann_error" => SweepKind::Steer,
@@ -115,9 +168,9 @@ fn objective(
             .fold(0.0f64, |m, v| m.max(v.abs()))
     };
     Ok(match name {
-        "roll_steer" => t.gradient("roll_steer_deg").unwrap_or(0.0).abs(),
+        "roll_steer" => abs(t.gradient("roll_steer_deg").unwrap_or(0.0)),
         "toe_variation" => range("total_toe_deg"),
-        "bump_steer" => t.gradient("toe_left_deg").unwrap_or(0.0).abs(),
+        "bump_steer" => abs(t.gradient("toe_left_deg").unwrap_or(0.0)),
         "camber_variation" => range("camber_left_deg"),
         "track_variation" => max_abs("track_change_m"),
         "ackermann_error" => max_abs("ackermann_error_deg"),
@@ -163,6 +216,37 @@ impl Variant {
     }
 }
 
+/// A COBYLA constraint function (non-negative when met).
+type Constraint<'a> = dyn Fn(&[f64], &mut ()) -> f64 + 'a;
+
+/// The finite-difference gradients of the objectives with respect to one property.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensitivity {
+    /// The property.
+    pub property: String,
+    /// Its value.
+    pub value: f64,
+    /// d(objective)/d(property), per objective.
+    pub gradient: Vec<f64>,
+    /// `ok` or why a perturbed variant failed.
+    pub status: String,
+}
+
+/// What [`Study::optimize`] found.
+#[derive(Debug, Clone)]
+pub struct Optimum {
+    /// The first objective, then the constrained quantities.
+    pub names: Vec<String>,
+    /// The start (the middle of the grid).
+    pub start: Variant,
+    /// The best feasible evaluation, if any.
+    pub best: Option<Variant>,
+    /// Every evaluation, in order.
+    pub history: Vec<Variant>,
+    /// COBYLA's termination status.
+    pub status: String,
+}
+
 /// Study settings.
 #[derive(Debug, Clone)]
 pub struct Study {
@@ -196,6 +280,19 @@ impl Study {
         if self.vary.is_empty() {
             return Err(Error::Input("a study needs at least one --vary".into()));
         }
+        self.check_objectives()?;
+        // The design variant must load: catches unknown property names early.
+        let p = self.params(0);
+        self.load(&p).map(|_| ())
+    }
+
+    /// The model with the fixed overrides only.
+    pub fn base_model(&self) -> Result<crate::model::Model> {
+        self.load_with(&[])
+    }
+
+    /// Checks the objective names.
+    pub fn check_objectives(&self) -> Result<()> {
         if self.objectives.is_empty() {
             return Err(Error::Input(
                 "a study needs at least one --objective".into(),
@@ -210,19 +307,27 @@ impl Study {
                 )));
             }
         }
-        // The design variant must load: catches unknown property names early.
-        let p = self.params(0);
-        self.load(&p).map(|_| ())
+        Ok(())
     }
 
     fn load(&self, params: &[f64]) -> Result<crate::model::Model> {
-        let mut ov = self.fixed.clone();
-        for (v, x) in self.vary.iter().zip(params) {
-            ov.push(Override {
+        let ov: Vec<Override> = self
+            .vary
+            .iter()
+            .zip(params)
+            .map(|(v, x)| Override {
                 name: v.name.clone(),
-                value: format!("{x}"),
-            });
-        }
+                value: format!("{x:?}"),
+            })
+            .collect();
+        self.load_with(&ov)
+    }
+
+    /// The model with the fixed overrides and then `extra`.
+    fn load_with(&self, extra: &[Override]) -> Result<crate::model::Model> {
+        let mut ov = self.fixed.clone();
+        ov.retain(|o| !extra.iter().any(|e| e.name == o.name));
+        ov.extend(extra.iter().cloned());
         load_str(
             &self.text,
             &self.file,
@@ -235,17 +340,206 @@ impl Study {
 
     fn evaluate(&self, index: usize) -> Variant {
         let params = self.params(index);
-        let run = || -> Result<Vec<f64>> {
-            let m = self.load(&params)?;
-            let axle = Axle::new(&m, &self.wheels.0, &self.wheels.1, &self.wheels.2)?;
-            let mut cache = Vec::new();
-            self.objectives
-                .iter()
-                .map(|o| objective(o, &m, &axle, &mut cache))
-                .collect()
-        };
-        let r = run();
+        let r = self
+            .load(&params)
+            .and_then(|m| self.objectives_of(&m, &self.objectives));
         Variant::from_result(index, params, self.objectives.len(), r)
+    }
+
+    /// The values of `names` (objective names) for a loaded variant.
+    fn objectives_of(&self, m: &crate::model::Model, names: &[String]) -> Result<Vec<f64>> {
+        self.values_of(m, names, false)
+    }
+
+    fn values_of(
+        &self,
+        m: &crate::model::Model,
+        names: &[String],
+        signed: bool,
+    ) -> Result<Vec<f64>> {
+        let axle = Axle::new(m, &self.wheels.0, &self.wheels.1, &self.wheels.2)?;
+        let mut cache = Vec::new();
+        names
+            .iter()
+            .map(|o| objective(o, m, &axle, &mut cache, signed))
+            .collect()
+    }
+
+    /// The objectives with the property overrides `extra` (after the fixed ones); with
+    /// `signed`, bump, roll and compliance steer keep their sign.
+    pub fn evaluate_with(&self, extra: &[Override], signed: bool) -> Result<Vec<f64>> {
+        let m = self.load_with(extra)?;
+        self.values_of(&m, &self.objectives, signed)
+    }
+
+    /// Finite-difference sensitivities: for each property (name, value) the central
+    /// difference (f(x + h) − f(x − h)) / 2h of every objective, in parallel — of the signed
+    /// bump, roll and compliance steer (the gradient of their absolute values is undefined
+    /// where they vanish, at a good design). A property whose perturbed variants fail gets
+    /// NaNs and the reason.
+    pub fn sensitivity(&self, params: &[(String, f64)], h: f64) -> Vec<Sensitivity> {
+        params
+            .par_iter()
+            .map(|(name, x)| {
+                let at = |v: f64| {
+                    self.evaluate_with(
+                        &[Override {
+                            name: name.clone(),
+                            value: format!("{v:?}"),
+                        }],
+                        true,
+                    )
+                };
+                let r = at(x + h).and_then(|p| Ok((p, at(x - h)?)));
+                match r {
+                    Ok((p, m)) => Sensitivity {
+                        property: name.clone(),
+                        value: *x,
+                        gradient: p.iter().zip(&m).map(|(a, b)| (a - b) / (2.0 * h)).collect(),
+                        status: "ok".into(),
+                    },
+                    Err(e) => Sensitivity {
+                        property: name.clone(),
+                        value: *x,
+                        gradient: vec![f64::NAN; self.objectives.len()],
+                        status: e.to_string().replace([',', '\n'], ";"),
+                    },
+                }
+            })
+            .collect()
+    }
+
+    /// The constrained optimum: minimises the first objective over the box of the varied
+    /// properties' ranges (from the middle grid value) subject to `constraints` (objective
+    /// name, lower, upper bound) with COBYLA (derivative-free, linear approximations in a trust
+    /// region), at most `max_evals` variant evaluations. A variant that fails counts as
+    /// infeasible.
+    pub fn optimize(
+        &self,
+        constraints: &[(String, f64, f64)],
+        max_evals: usize,
+    ) -> Result<Optimum> {
+        self.check()?;
+        for (c, lo, hi) in constraints {
+            if !OBJECTIVES.iter().any(|(n, _)| n == c) {
+                return Err(Error::Input(format!(
+                    "--constraint {c}: use one of the objective names"
+                )));
+            }
+            if !(lo <= hi) {
+                return Err(Error::Input(format!(
+                    "--constraint {c}={lo}:{hi}: the lower bound must not exceed the upper"
+                )));
+            }
+        }
+        let mut names = vec![self.objectives[0].clone()];
+        names.extend(constraints.iter().map(|c| c.0.clone()));
+        let bounds: Vec<(f64, f64)> = self
+            .vary
+            .iter()
+            .map(|v| {
+                let (a, b) = (v.values[0], v.values[v.values.len() - 1]);
+                (a.min(b), a.max(b))
+            })
+            .collect();
+        let start: Vec<f64> = self
+            .vary
+            .iter()
+            .map(|v| v.values[v.values.len() / 2])
+            .collect();
+        let history = std::sync::Mutex::new(Vec::<Variant>::new());
+        let outcome = {
+            let eval = |x: &[f64]| -> Vec<f64> {
+                let mut h = history.lock().unwrap_or_else(|e| e.into_inner());
+                if let Some(v) = h.iter().rev().find(|v| v.params == x) {
+                    return v.objectives.clone();
+                }
+                let r = self.load(x).and_then(|m| self.objectives_of(&m, &names));
+                let v = Variant::from_result(h.len(), x.to_vec(), names.len(), r);
+                let out = v.objectives.clone();
+                h.push(v);
+                out
+            };
+            let cost = |x: &[f64], _: &mut ()| -> f64 {
+                let v = eval(x)[0];
+                if v.is_finite() {
+                    v
+                } else {
+                    f64::MAX / 4.0
+                }
+            };
+            let mut cons: Vec<Box<Constraint<'_>>> = Vec::new();
+            for (k, (_, lo, hi)) in constraints.iter().enumerate() {
+                let (lo, hi) = (*lo, *hi);
+                let e = &eval;
+                cons.push(Box::new(move |x: &[f64], _: &mut ()| {
+                    let v = e(x)[k + 1];
+                    if v.is_finite() {
+                        v - lo
+                    } else {
+                        -1e9
+                    }
+                }));
+                cons.push(Box::new(move |x: &[f64], _: &mut ()| {
+                    let v = e(x)[k + 1];
+                    if v.is_finite() {
+                        hi - v
+                    } else {
+                        -1e9
+                    }
+                }));
+            }
+            let cons_ref: Vec<&Constraint<'_>> = cons.iter().map(|c| c.as_ref()).collect();
+            let rho: Vec<f64> = bounds
+                .iter()
+                .map(|(a, b)| 0.25 * (b - a).max(1e-9))
+                .collect();
+            let tol = cobyla::StopTols {
+                xtol_abs: bounds
+                    .iter()
+                    .map(|(a, b)| 1e-6 * (b - a).max(1e-9))
+                    .collect(),
+                ..Default::default()
+            };
+            cobyla::minimize(
+                cost,
+                &start,
+                &bounds,
+                &cons_ref,
+                (),
+                max_evals.max(2),
+                cobyla::RhoBeg::Set(rho),
+                Some(tol),
+            )
+        };
+        let status = match &outcome {
+            Ok((s, _, _)) => format!("{s:?}"),
+            Err((s, _, _)) => format!("failed: {s:?}"),
+        };
+        let history = history.into_inner().unwrap_or_else(|e| e.into_inner());
+        let feasible = |v: &Variant| {
+            v.status == "ok"
+                && constraints
+                    .iter()
+                    .enumerate()
+                    .all(|(k, (_, lo, hi))| (*lo..=*hi).contains(&v.objectives[k + 1]))
+        };
+        let best = history
+            .iter()
+            .filter(|v| feasible(v))
+            .min_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]))
+            .cloned();
+        let first = history
+            .first()
+            .cloned()
+            .ok_or_else(|| Error::Computation("the optimiser evaluated no variant".into()))?;
+        Ok(Optimum {
+            names,
+            start: first,
+            best,
+            history,
+            status,
+        })
     }
 
     /// Evaluates the variants of shard `shard` of `count` (all when `count` = 1), in parallel,
