@@ -591,6 +591,12 @@ fn sweep_and_study_commands() {
     assert!(std::fs::read(m.join("study.png"))
         .unwrap()
         .starts_with(b"\x89PNG"));
+    // The merged shards are the whole 3 × 2 grid: the objectives over the second property, one
+    // line per value of the first (each shard holds one value of it: no lines).
+    assert!(std::fs::read(m.join("study_lines.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG"));
+    assert!(!dir.path().join("s0/study_lines.png").exists());
     let o = truckdyn(&[
         "study",
         "--urdf",

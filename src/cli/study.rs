@@ -163,8 +163,71 @@ fn write(dir: &Path, params: &[String], objectives: &[String], vs: &[Variant]) -
         let h = 750 * panels.len() as u32;
         plot::draw(&dir.join("study.png"), &panels, 1000, h.min(2250))?;
     }
+    if let Some(panels) = grid_lines(params, objectives, vs) {
+        let h = 500 * panels.len() as u32;
+        plot::draw(&dir.join("study_lines.png"), &panels, 1000, h.min(2500))?;
+        eprintln!("wrote {}", dir.join("study_lines.png").display());
+    }
     eprintln!("wrote {}", dir.join("study.csv").display());
     Ok(())
+}
+
+/// For a complete grid of two properties: one panel per objective (up to five), the objective
+/// against the second property, one line per value of the first (at most seven, evenly
+/// picked), log scale when the objective spans more than two decades.
+fn grid_lines(params: &[String], objectives: &[String], vs: &[Variant]) -> Option<Vec<Panel>> {
+    if params.len() != 2 || vs.is_empty() {
+        return None;
+    }
+    let uniq = |k: usize| {
+        let mut v: Vec<f64> = vs.iter().map(|x| x.params[k]).collect();
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v
+    };
+    let (a, b) = (uniq(0), uniq(1));
+    if b.len() < 2 || a.len() * b.len() != vs.len() || vs.iter().any(|v| v.status != "ok") {
+        return None;
+    }
+    let picks: Vec<usize> = if a.len() <= 7 {
+        (0..a.len()).collect()
+    } else {
+        (0..7).map(|i| i * (a.len() - 1) / 6).collect()
+    };
+    let mut panels = Vec::new();
+    for (k, o) in objectives.iter().enumerate().take(5) {
+        let all: Vec<f64> = vs.iter().map(|v| v.objectives[k]).collect();
+        let (lo, hi) = all.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &x| {
+            (if x > 0.0 { l.min(x) } else { l }, h.max(x))
+        });
+        let log = lo.is_finite() && lo > 0.0 && hi / lo > 100.0 && all.iter().all(|&x| x > 0.0);
+        let series = picks
+            .iter()
+            .map(|&i| {
+                let mut pts: Vec<(f64, f64)> = vs
+                    .iter()
+                    .filter(|v| v.params[0] == a[i])
+                    .map(|v| (v.params[1], v.objectives[k]))
+                    .collect();
+                pts.sort_by(|x, y| x.0.total_cmp(&y.0));
+                Series {
+                    name: format!("{} = {}", params[0], a[i]),
+                    x: pts.iter().map(|p| p.0).collect(),
+                    y: pts.iter().map(|p| p.1).collect(),
+                    dashed: false,
+                }
+            })
+            .collect();
+        panels.push(Panel {
+            title: format!("{o} over {}, one line per {}", params[1], params[0]),
+            x_label: params[1].clone(),
+            y_label: o.clone(),
+            log_y: log,
+            series,
+            ..Default::default()
+        });
+    }
+    Some(panels)
 }
 
 pub(super) fn run(a: &StudyArgs) -> Result<()> {
