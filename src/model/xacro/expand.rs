@@ -210,6 +210,31 @@ fn glob_match(pat: &[char], s: &[char]) -> bool {
     }
 }
 
+thread_local! {
+    /// Parsed `${...}` expressions by (text, depth limit), per thread: a design study expands
+    /// the same file thousands of times with other property values, and a lazy property's
+    /// expression is evaluated at every use. Bounded: cleared at 20,000 entries.
+    static PARSED: std::cell::RefCell<HashMap<(String, usize), Rc<parse::Expr>>> =
+        std::cell::RefCell::new(HashMap::new());
+}
+
+/// The parse of expression `text` (cached; errors are not cached).
+fn parsed(text: &str, max_depth: usize) -> std::result::Result<Rc<parse::Expr>, String> {
+    let key = (text.to_string(), max_depth);
+    if let Some(e) = PARSED.with(|c| c.borrow().get(&key).cloned()) {
+        return Ok(e);
+    }
+    let e = Rc::new(parse::parse(text, max_depth)?);
+    PARSED.with(|c| {
+        let mut c = c.borrow_mut();
+        if c.len() >= 20_000 {
+            c.clear();
+        }
+        c.insert(key, e.clone());
+    });
+    Ok(e)
+}
+
 impl<'o> Expander<'o> {
     pub fn new(opts: &'o Options<'o>) -> Self {
         Expander {
@@ -523,7 +548,7 @@ impl<'o> Expander<'o> {
 
     fn eval_expr(&mut self, src: &str, t: &TableRef) -> std::result::Result<Val, String> {
         let text = self.eval_text(src, t)?.to_py_str();
-        let e = parse::parse(text.trim(), self.limits().max_expression_depth)
+        let e = parsed(text.trim(), self.limits().max_expression_depth)
             .map_err(|e| format!("{e}\n  when evaluating expression '{src}'"))?;
         let mut ctx = Ctx {
             ex: self,
