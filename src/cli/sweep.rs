@@ -133,20 +133,8 @@ pub(super) fn run(a: &SweepArgs) -> Result<()> {
     write_table(a, &t, &summary)?;
     if let Some(path) = &a.plot {
         let panels = vec![
-            pair(
-                &t,
-                "Toe (toe-in positive)",
-                "toe [deg]",
-                "toe_left_deg",
-                "toe_right_deg",
-            ),
-            pair(
-                &t,
-                "Camber",
-                "camber [deg]",
-                "camber_left_deg",
-                "camber_right_deg",
-            ),
+            toe_panel(&t),
+            camber_panel(&t),
             one(
                 &t,
                 "Track change (contact points)",
@@ -217,6 +205,28 @@ fn pair(t: &SweepTable, title: &str, unit: &str, l: &str, r: &str) -> Panel {
         ],
         ..Default::default()
     }
+}
+
+/// Toe of both wheels against the driver.
+fn toe_panel(t: &SweepTable) -> Panel {
+    pair(
+        t,
+        "Toe (toe-in positive)",
+        "toe [deg]",
+        "toe_left_deg",
+        "toe_right_deg",
+    )
+}
+
+/// Camber of both wheels against the driver.
+fn camber_panel(t: &SweepTable) -> Panel {
+    pair(
+        t,
+        "Camber",
+        "camber [deg]",
+        "camber_left_deg",
+        "camber_right_deg",
+    )
 }
 
 /// One column against the driver.
@@ -314,13 +324,7 @@ fn run_force(a: &SweepArgs, m: &model::Model, axle: &Axle) -> Result<()> {
     write_table(a, &t, &summary)?;
     if let Some(path) = &a.plot {
         let panels = vec![
-            pair(
-                &t,
-                "Toe (toe-in positive)",
-                "toe [deg]",
-                "toe_left_deg",
-                "toe_right_deg",
-            ),
+            toe_panel(&t),
             pair(
                 &t,
                 "Compliance toe (toe minus the rigid linkage's)",
@@ -328,13 +332,7 @@ fn run_force(a: &SweepArgs, m: &model::Model, axle: &Axle) -> Result<()> {
                 "compliance_toe_left_deg",
                 "compliance_toe_right_deg",
             ),
-            pair(
-                &t,
-                "Camber",
-                "camber [deg]",
-                "camber_left_deg",
-                "camber_right_deg",
-            ),
+            camber_panel(&t),
             pair(
                 &t,
                 "Wheel travel",

@@ -103,18 +103,12 @@ fn residual(
     targets: &[Target],
     lambda: &DVector<f64>,
 ) -> (DVector<f64>, DVector<f64>, DMatrix<f64>) {
-    let n = s.dofs();
-    let q = generalised_forces(
-        model,
-        s,
-        elements,
-        &Vector3::zeros(),
-        &DVector::zeros(n),
-        loads,
-        false,
-    );
     let (c, g) = s.constraints(targets);
-    (q + g.transpose() * lambda, c, g)
+    (
+        force_residual(model, elements, s, loads, targets, lambda),
+        c,
+        g,
+    )
 }
 
 /// Q + Gᵀλ alone (for the finite differences: no constraint Jacobian is formed).
