@@ -110,11 +110,42 @@ impl Dom {
     /// the document element. The walk is iterative; elements nested deeper than the limit are
     /// refused before anything else happens.
     pub fn parse(&mut self, text: &str, file: u32, name: &str, limits: &Limits) -> Result<NodeId> {
-        let doc = parse_xml(text, name)?;
-        let lines = LineIndex::new(text);
-        let root = doc.root_element();
-        let id = self.convert(root, file, &lines, name, limits)?;
-        Ok(id)
+        // A design study expands the same files thousands of times: the converted nodes of a
+        // document are kept per thread (by its text, name and depth limit) and appended with
+        // their ids shifted. Errors are not kept.
+        let key = (text.to_string(), name.to_string(), limits.max_depth);
+        let cached = PARSED_DOCS.with(|c| c.borrow().get(&key).cloned());
+        let (nodes, root) = match cached {
+            Some(v) => v,
+            None => {
+                let mut sub = Dom::default();
+                let doc = parse_xml(text, name)?;
+                let lines = LineIndex::new(text);
+                let root = sub.convert(doc.root_element(), 0, &lines, name, limits)?;
+                let v = (std::rc::Rc::new(sub.nodes), root);
+                PARSED_DOCS.with(|c| {
+                    let mut c = c.borrow_mut();
+                    if c.len() >= 256 {
+                        c.clear();
+                    }
+                    c.insert(key, v.clone());
+                });
+                v
+            }
+        };
+        let base = self.nodes.len() as NodeId;
+        self.nodes.reserve(nodes.len());
+        for n in nodes.iter() {
+            let mut n = n.clone();
+            n.file = file;
+            if let Kind::Element(e) = &mut n.kind {
+                for c in e.children.iter_mut() {
+                    *c += base;
+                }
+            }
+            self.nodes.push(n);
+        }
+        Ok(base + root)
     }
 
     fn convert(
@@ -171,6 +202,15 @@ impl Dom {
         }
         Ok(root_id.unwrap_or(0))
     }
+}
+
+/// A parsed document: its nodes (ids from 0) and its root.
+type ParsedDoc = (std::rc::Rc<Vec<Node>>, NodeId);
+
+thread_local! {
+    /// Converted documents by (text, name, depth limit); see [`Dom::parse`].
+    static PARSED_DOCS: std::cell::RefCell<std::collections::HashMap<(String, String, usize), ParsedDoc>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
 }
 
 /// Parses XML text with an error naming the file, line and column.
