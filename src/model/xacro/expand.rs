@@ -885,7 +885,7 @@ impl<'o> Expander<'o> {
                     name = n.into();
                 }
                 let mut params = Vec::new();
-                let mut defaults = HashMap::new();
+                let mut defaults = rustc_hash::FxHashMap::default();
                 let mut rest: &str = el.attr("params").map(|s| &**s).unwrap_or("");
                 while !rest.trim().is_empty() {
                     let ((p, d), r) = parse_macro_arg(rest);

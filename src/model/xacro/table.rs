@@ -4,8 +4,8 @@
 
 use super::dom::NodeId;
 use super::value::Val;
+use rustc_hash::FxHashMap as HashMap;
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::rc::Rc;
 
 /// A shared symbol table.
