@@ -126,6 +126,24 @@ impl Default for Environment {
     }
 }
 
+/// The runtime elements of every element spec of `model`, their defaults (free lengths, design
+/// offsets) taken at the design pose.
+pub fn instantiate_all(
+    model: &crate::model::Model,
+    env: &Environment,
+) -> Vec<Box<dyn ForceElement>> {
+    let design = model.design_poses();
+    model
+        .elements
+        .iter()
+        .map(|e| {
+            let pa = design[e.a.link] * e.a.pose;
+            let pb = design[e.b.link] * e.b.pose;
+            instantiate(e, (&pa, &pb), env)
+        })
+        .collect()
+}
+
 /// Creates the runtime element of a model's element spec. `design` holds the world poses of
 /// A's and B's attachment frames at the design configuration (used for defaults such as the
 /// free length and a tyre's side).

@@ -34,7 +34,7 @@ use super::characteristics::{contact_point, toe_camber, Axle};
 use super::forces::{generalised_forces, Load};
 use super::solver::{Solver, Target};
 use super::sweep::SweepTable;
-use crate::elements::{instantiate, Environment, ForceElement};
+use crate::elements::{instantiate_all, Environment, ForceElement};
 use crate::error::{Error, Result};
 use crate::model::{ElementKind, JointKind, Model};
 use nalgebra::{DMatrix, DVector, Point3, Vector3};
@@ -158,17 +158,7 @@ pub struct Equilibrium {
 impl<'m> StaticSolver<'m> {
     /// A solver at the design configuration of `model`, its elements unloaded as declared.
     pub fn new(model: &'m Model) -> Self {
-        let design = model.design_poses();
-        let env = Environment::default();
-        let elements = model
-            .elements
-            .iter()
-            .map(|e| {
-                let pa = design[e.a.link] * e.a.pose;
-                let pb = design[e.b.link] * e.b.pose;
-                instantiate(e, (&pa, &pb), &env)
-            })
-            .collect();
+        let elements = instantiate_all(model, &Environment::default());
         StaticSolver {
             model,
             solver: Solver::new(model),

@@ -2,7 +2,7 @@
 
 use super::output::{self, Eval};
 use super::{rows_of, LinearModel};
-use crate::elements::{instantiate, Environment, ForceElement};
+use crate::elements::{instantiate_all, Environment, ForceElement};
 use crate::error::{Error, Result};
 use crate::kinematics::forces::{self, Load};
 use crate::kinematics::solver::{Frames, Solver, Target};
@@ -256,16 +256,7 @@ pub(super) fn equilibrium<'m>(
         Error::Computation(format!("{}: assembling the design pose: {e}", model.source))
     })?;
     // Elements at their design configuration.
-    let design = model.design_poses();
-    let elements: Vec<Box<dyn ForceElement>> = model
-        .elements
-        .iter()
-        .map(|e| {
-            let pa = design[e.a.link] * e.a.pose;
-            let pb = design[e.b.link] * e.b.pose;
-            instantiate(e, (&pa, &pb), env)
-        })
-        .collect();
+    let elements: Vec<Box<dyn ForceElement>> = instantiate_all(model, env);
     // Coordinate partition.
     let driven_cols: Vec<usize> = spec.driven.iter().map(|&(j, _)| solver.offset(j)).collect();
     let g = solver.constraints(&[]).1;

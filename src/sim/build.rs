@@ -396,16 +396,7 @@ impl Simulation {
         }
 
         // Element defaults (free lengths) refer to the design pose, not the initial one.
-        let design = model.design_poses();
-        let elements = model
-            .elements
-            .iter()
-            .map(|e| {
-                let pa = design[e.a.link] * e.a.pose;
-                let pb = design[e.b.link] * e.b.pose;
-                crate::elements::instantiate(e, (&pa, &pb), &environment)
-            })
-            .collect::<Vec<_>>();
+        let elements = crate::elements::instantiate_all(&model, &environment);
         let nel = elements.len();
 
         let mut sim = Simulation {
