@@ -113,8 +113,13 @@ impl Dom {
         // A design study expands the same files thousands of times: the converted nodes of a
         // document are kept per thread (by its text, name and depth limit) and appended with
         // their ids shifted. Errors are not kept.
-        let key = (text.to_string(), name.to_string(), limits.max_depth);
-        let cached = PARSED_DOCS.with(|c| c.borrow().get(&key).cloned());
+        let cached = PARSED_DOCS.with(|c| {
+            c.borrow().get(text).and_then(|v| {
+                v.iter()
+                    .find(|(n, d, _)| n == name && *d == limits.max_depth)
+                    .map(|(_, _, p)| p.clone())
+            })
+        });
         let (nodes, root) = match cached {
             Some(v) => v,
             None => {
@@ -128,7 +133,11 @@ impl Dom {
                     if c.len() >= 256 {
                         c.clear();
                     }
-                    c.insert(key, v.clone());
+                    c.entry(text.to_string()).or_default().push((
+                        name.to_string(),
+                        limits.max_depth,
+                        v.clone(),
+                    ));
                 });
                 v
             }
@@ -207,10 +216,12 @@ impl Dom {
 /// A parsed document: its nodes (ids from 0) and its root.
 type ParsedDoc = (std::rc::Rc<Vec<Node>>, NodeId);
 
+/// Converted documents: text → (name, depth limit, document).
+type DocCache = rustc_hash::FxHashMap<String, Vec<(String, usize, ParsedDoc)>>;
+
 thread_local! {
-    /// Converted documents by (text, name, depth limit); see [`Dom::parse`].
-    static PARSED_DOCS: std::cell::RefCell<std::collections::HashMap<(String, String, usize), ParsedDoc>> =
-        std::cell::RefCell::new(std::collections::HashMap::new());
+    /// Converted documents by text, then name and depth limit; see [`Dom::parse`].
+    static PARSED_DOCS: std::cell::RefCell<DocCache> = std::cell::RefCell::new(DocCache::default());
 }
 
 /// Parses XML text with an error naming the file, line and column.

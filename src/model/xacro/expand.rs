@@ -211,17 +211,21 @@ fn glob_match(pat: &[char], s: &[char]) -> bool {
 }
 
 thread_local! {
-    /// Parsed `${...}` expressions by (text, depth limit), per thread: a design study expands
-    /// the same file thousands of times with other property values, and a lazy property's
-    /// expression is evaluated at every use. Bounded: cleared at 20,000 entries.
-    static PARSED: std::cell::RefCell<HashMap<(String, usize), Rc<parse::Expr>>> =
-        std::cell::RefCell::new(HashMap::new());
+    /// Parsed `${...}` expressions by text (with the depth limit they were parsed under), per
+    /// thread: a design study expands the same file thousands of times with other property
+    /// values, and a lazy property's expression is evaluated at every use. Bounded: cleared
+    /// at 20,000 entries.
+    static PARSED: std::cell::RefCell<rustc_hash::FxHashMap<String, (usize, Rc<parse::Expr>)>> =
+        std::cell::RefCell::new(rustc_hash::FxHashMap::default());
 }
 
 /// The parse of expression `text` (cached; errors are not cached).
 fn parsed(text: &str, max_depth: usize) -> std::result::Result<Rc<parse::Expr>, String> {
-    let key = (text.to_string(), max_depth);
-    if let Some(e) = PARSED.with(|c| c.borrow().get(&key).cloned()) {
+    let hit = PARSED.with(|c| match c.borrow().get(text) {
+        Some((d, e)) if *d == max_depth => Some(e.clone()),
+        _ => None,
+    });
+    if let Some(e) = hit {
         return Ok(e);
     }
     let e = Rc::new(parse::parse(text, max_depth)?);
@@ -230,7 +234,7 @@ fn parsed(text: &str, max_depth: usize) -> std::result::Result<Rc<parse::Expr>, 
         if c.len() >= 20_000 {
             c.clear();
         }
-        c.insert(key, e.clone());
+        c.insert(text.to_string(), (max_depth, e.clone()));
     });
     Ok(e)
 }

@@ -135,8 +135,11 @@ pub fn expand(text: &str, file: &str, opts: &ExpandOptions) -> Result<Expanded> 
     expand_with_env(text, file, opts, &std_env)
 }
 
-/// Stack for the expander's thread: nesting is bounded by [`Limits::max_depth`], and this
-/// leaves room for the deepest nesting the limits allow.
+/// Stack for the expander: nesting is bounded by [`Limits::max_depth`], and this leaves room
+/// for the deepest nesting the limits allow. The expansion runs on a stack segment of this
+/// size grown on the calling thread (`stacker`; reserved, not touched, until used), so that
+/// the per-thread caches of parsed expressions and documents survive from one expansion to
+/// the next (a design study expands the same file once per variant).
 const STACK_BYTES: usize = 512 << 20;
 
 /// [`expand`] with an explicit environment (for `$(env)`, `$(optenv)`, `ROS_PACKAGE_PATH`).
@@ -146,20 +149,7 @@ pub fn expand_with_env(
     opts: &ExpandOptions,
     env: &(dyn Fn(&str) -> Option<String> + Sync),
 ) -> Result<Expanded> {
-    std::thread::scope(|s| {
-        let h = std::thread::Builder::new()
-            .name("xacro".into())
-            .stack_size(STACK_BYTES)
-            .spawn_scoped(s, || expand_here(text, file, opts, env));
-        match h {
-            Ok(h) => h.join().unwrap_or_else(|_| {
-                Err(Error::Computation(format!(
-                    "{file}: internal error in the xacro expander (please report)"
-                )))
-            }),
-            Err(_) => expand_here(text, file, opts, env),
-        }
-    })
+    stacker::grow(STACK_BYTES, || expand_here(text, file, opts, env))
 }
 
 fn expand_here(
