@@ -158,3 +158,76 @@ fn the_ifs_compliance_sweeps_are_symmetric_and_vanish_with_rigid_bushings() {
         assert!((y / x / 0.1 - 1.0).abs() < 3e-3, "{c}: {x} -> {y}");
     }
 }
+
+/// The K&C axle with its chassis on a floating joint (as the tractor's frame is), tyres on its
+/// wheels: the file's text with a world link, a free joint and two tyre elements added.
+fn ifs_on_a_floating_chassis() -> Model {
+    let path = common::repo("urdf/ifs_front_axle.urdf.xacro");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let at = text.find("<link name=\"chassis\">").unwrap();
+    let added = r#"<link name="world"/>
+  <joint name="chassis_free" type="floating"><parent link="world"/><child link="chassis"/></joint>
+  <truckdyn:tyre name="tyre_left" link="wheel_left" tir="tyres/CityBus_Pac02Tire.tir" contact="point"/>
+  <truckdyn:tyre name="tyre_right" link="wheel_right" tir="tyres/CityBus_Pac02Tire.tir" contact="point"/>
+  "#;
+    let text = format!("{}{added}{}", &text[..at], &text[at..]);
+    truckdyn::model::load_str(&text, &path.display().to_string(), &LoadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A K&C rig holds the body the suspension hangs on: on a floating chassis (a vehicle model)
+/// the kinematic sweeps and the compliance sweep (whose rig replaces the swept wheels' tyres)
+/// give what they give on the fixed chassis, to the solvers' tolerance. Without the hold the
+/// least-norm solver moved the chassis with the wheels (roll centre 6 mm instead of 0.22 m).
+#[test]
+fn sweeps_hold_a_floating_chassis() {
+    let fixed = ifs(&[]);
+    let free = ifs_on_a_floating_chassis();
+    let axle_fixed = Axle::new(&fixed, "wheel_left", "wheel_right", "rack").unwrap();
+    let axle_free = Axle::new(&free, "wheel_left", "wheel_right", "rack").unwrap();
+    assert!(axle_fixed.chassis.is_empty());
+    assert_eq!(axle_free.chassis.len(), 1);
+    use truckdyn::kinematics::sweep::{points, sweep, SweepKind};
+    for (kind, pts) in [
+        (SweepKind::Bump, points(-0.1, 0.1, 0.05).unwrap()),
+        (SweepKind::Roll, points(-3.0, 3.0, 1.5).unwrap()),
+        (SweepKind::Steer, points(-0.06, 0.06, 0.03).unwrap()),
+    ] {
+        let a = sweep(&fixed, &axle_fixed, kind, &pts, 3.8).unwrap();
+        let b = sweep(&free, &axle_free, kind, &pts, 3.8).unwrap();
+        assert_eq!(a.columns, b.columns);
+        for (ra, rb) in a.rows.iter().zip(&b.rows) {
+            for (k, (x, y)) in ra.iter().zip(rb).enumerate() {
+                // Caster, KPI, scrub and roll centre come from 1e-6 finite differences of the
+                // solved pose: their round-off differs with the size of the solver's system.
+                let c = &a.columns[k];
+                let fd = ["caster", "kpi", "scrub", "roll_centre"]
+                    .iter()
+                    .any(|n| c.contains(n));
+                let tol = if fd { 5e-8 } else { 1e-10 };
+                assert!(
+                    (x - y).abs() <= tol,
+                    "{kind:?} {}: fixed {x}, floating {y}",
+                    a.columns[k]
+                );
+            }
+        }
+    }
+    for (kind, loads) in [
+        (ComplianceKind::Bump, [25e3, 31e3, 37e3]),
+        (ComplianceKind::Lateral, [-3e3, 0.0, 3e3]),
+    ] {
+        let (a, ra) = compliance_sweep(&fixed, &axle_fixed, kind, &loads).unwrap();
+        let (b, rb) = compliance_sweep(&free, &axle_free, kind, &loads).unwrap();
+        assert!((ra.design_load[0] - rb.design_load[0]).abs() < 1e-9 * ra.design_load[0].abs());
+        for (x_row, y_row) in a.rows.iter().zip(&b.rows) {
+            for (k, (x, y)) in x_row.iter().zip(y_row).enumerate() {
+                assert!(
+                    (x - y).abs() <= 1e-10 * x.abs().max(1.0),
+                    "{kind:?} compliance {}: fixed {x}, floating {y}",
+                    a.columns[k]
+                );
+            }
+        }
+    }
+}

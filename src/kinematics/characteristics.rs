@@ -38,6 +38,30 @@ pub struct Axle {
     pub track: f64,
     /// One-DoF joints held when the steering axis is measured (all but the rack).
     held: Vec<usize>,
+    /// Floating joints above the wheels (a vehicle's chassis on its free joint), held in every
+    /// sweep: the wheels move, not the body they hang on.
+    pub chassis: Vec<usize>,
+}
+
+/// The floating joints on the tree paths from `links` to the root: the free joints of the body
+/// (or bodies) a suspension hangs on, which a K&C sweep holds.
+pub fn chassis_joints(model: &Model, links: &[usize]) -> Vec<usize> {
+    let mut out = Vec::new();
+    for &l in links {
+        let mut cur = l;
+        let mut steps = 0;
+        while let Some(j) = model.parent_joint(cur) {
+            if model.joints[j].kind == JointKind::Floating && !out.contains(&j) {
+                out.push(j);
+            }
+            cur = model.joints[j].parent;
+            steps += 1;
+            if steps > model.joints.len() {
+                break;
+            }
+        }
+    }
+    out
 }
 
 /// A wheel's radius from its first <collision> cylinder.
@@ -131,12 +155,19 @@ impl Axle {
             track: (poses[wheels[0]].translation.vector - poses[wheels[1]].translation.vector)
                 .norm(),
             held,
+            chassis: chassis_joints(model, &wheels),
         })
     }
 
-    /// Targets: wheel-centre heights (left, right, relative to design) and the rack coordinate.
+    /// The targets holding the chassis ([`Axle::chassis`]).
+    pub fn holds(&self) -> impl Iterator<Item = Target> + '_ {
+        self.chassis.iter().map(|&joint| Target::Hold { joint })
+    }
+
+    /// Targets: wheel-centre heights (left, right, relative to design) and the rack coordinate,
+    /// then the chassis holds.
     pub fn targets(&self, dz: [f64; 2], rack: f64) -> Vec<Target> {
-        vec![
+        let mut t = vec![
             Target::LinkZ {
                 link: self.wheels[0],
                 z: self.design_z[0] + dz[0],
@@ -149,7 +180,9 @@ impl Axle {
                 joint: self.rack,
                 q: rack,
             },
-        ]
+        ];
+        t.extend(self.holds());
+        t
     }
 }
 
@@ -258,6 +291,7 @@ pub fn evaluate_with(
         joint: axle.rack,
         q: rack + h,
     });
+    held.extend(axle.holds());
     // One linearised step from the solved state: second-order accurate for the 1e-6 change.
     if !s2.linear_step(&held) {
         return Err(Error::Computation("steering axis: singular linkage".into()));

@@ -214,12 +214,19 @@ impl<'m> StaticSolver<'m> {
             if rf <= tol_f && rc <= 1e-12 {
                 return Ok(Equilibrium {
                     iterations: it,
-                    target_forces: self
-                        .lambda
-                        .rows(m - targets.len(), targets.len())
-                        .iter()
-                        .copied()
-                        .collect(),
+                    target_forces: {
+                        // One value per target: the multiplier of its first row.
+                        let total: usize = targets.iter().map(|t| t.rows(self.model)).sum();
+                        let mut row = m - total;
+                        targets
+                            .iter()
+                            .map(|t| {
+                                let v = self.lambda[row];
+                                row += t.rows(self.model);
+                                v
+                            })
+                            .collect()
+                    },
                 });
             }
             if it == self.max_iterations {
@@ -384,7 +391,14 @@ pub struct ComplianceRig {
 impl ComplianceRig {
     /// Releases `model`, holds the rack and the wheel spins, and finds the design loads.
     pub fn new(model: &Model, axle: &Axle) -> Result<ComplianceRig> {
-        let released = release(model);
+        let mut released = release(model);
+        // The rig's wheel pads replace the road under the swept wheels: their tyre elements go
+        // (a vehicle model's tyres carry its static load at the design pose; the rig applies
+        // that load itself). Other tyres keep carrying their axles.
+        released.model.elements.retain(|e| {
+            !(matches!(e.kind, crate::model::ElementKind::Tyre(_))
+                && (axle.wheels.contains(&e.a.link) || axle.wheels.contains(&e.b.link)))
+        });
         let mut targets = vec![Target::Joint {
             joint: axle.rack,
             q: 0.0,
@@ -398,6 +412,7 @@ impl ComplianceRig {
                 }
             }
         }
+        targets.extend(axle.holds());
         let design = model.design_poses();
         let contact_in_wheel = [0, 1].map(|i| {
             let p = &design[axle.wheels[i]];
@@ -414,7 +429,7 @@ impl ComplianceRig {
         };
         let mut st = StaticSolver::new(&rig.released.model);
         let mut t = rig.targets.clone();
-        t.extend(axle.targets([0.0, 0.0], 0.0).into_iter().take(2));
+        t.extend(axle.targets([0.0, 0.0], 0.0).into_iter().take(2)); // the wheel heights
         let eq = st.solve(&[], &t)?;
         let k = eq.target_forces.len();
         rig.design_load = [eq.target_forces[k - 2], eq.target_forces[k - 1]];

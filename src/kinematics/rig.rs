@@ -58,6 +58,8 @@ pub struct Rig {
     pub rack: Option<usize>,
     /// Design wheel-centre track, m.
     pub track: f64,
+    /// Floating joints above the wheels (the chassis), held.
+    pub chassis: Vec<usize>,
 }
 
 impl Rig {
@@ -91,10 +93,12 @@ impl Rig {
             [a] => 2.0 * poses[a.link].translation.y.abs(),
             _ => 0.0,
         };
+        let links: Vec<usize> = out.iter().map(|w| w.link).collect();
         Ok(Rig {
             wheels: out,
             rack,
             track,
+            chassis: super::characteristics::chassis_joints(model, &links),
         })
     }
 
@@ -134,6 +138,7 @@ impl Rig {
                 q: s.rack_m,
             });
         }
+        t.extend(self.chassis.iter().map(|&joint| Target::Hold { joint }));
         t
     }
 

@@ -27,6 +27,23 @@ pub enum Target {
         /// Target coordinate.
         q: f64,
     },
+    /// Every coordinate of a joint held where it is (its increments zero; one row per degree
+    /// of freedom): the floating joint of a chassis whose suspension is swept, so that the
+    /// wheels move and not the body they hang on.
+    Hold {
+        /// Joint index.
+        joint: usize,
+    },
+}
+
+impl Target {
+    /// The number of equations (rows) this target adds.
+    pub fn rows(&self, model: &Model) -> usize {
+        match *self {
+            Target::Hold { joint } => model.joints[joint].kind.dofs(),
+            _ => 1,
+        }
+    }
 }
 
 /// Why a position could not be assembled.
@@ -318,8 +335,13 @@ impl<'m> Solver<'m> {
                     self.add_wrench(f, link, &p, &(Vector3::z() * lambda[row]), &zero, q);
                 }
                 Target::Joint { joint, .. } => q[self.offset[joint]] += lambda[row],
+                Target::Hold { joint } => {
+                    for k in 0..m.joints[joint].kind.dofs() {
+                        q[self.offset[joint] + k] += lambda[row + k];
+                    }
+                }
             }
-            row += 1;
+            row += t.rows(m);
         }
     }
 
@@ -414,7 +436,8 @@ impl<'m> Solver<'m> {
             .enumerate()
             .filter_map(|(j, jt)| jt.mimic.map(|mm| (j, mm)))
             .collect();
-        let rows = 3 * m.closures.len() + mimics.len() + targets.len();
+        let rows =
+            3 * m.closures.len() + mimics.len() + targets.iter().map(|t| t.rows(m)).sum::<usize>();
         let mut r = DVector::zeros(rows);
         let mut jac = DMatrix::zeros(rows, self.ndof);
         let mut names = Vec::with_capacity(rows);
@@ -442,8 +465,8 @@ impl<'m> Solver<'m> {
             names.push(format!("the mimic of joint \"{}\"", m.joints[*j].name));
         }
         let base = base + mimics.len();
-        for (ti, t) in targets.iter().enumerate() {
-            let row = base + ti;
+        let mut row = base;
+        for t in targets {
             match *t {
                 Target::LinkZ { link, z } => {
                     let p = f.link[link].translation.vector;
@@ -460,7 +483,14 @@ impl<'m> Solver<'m> {
                         m.joints[joint].name
                     ));
                 }
+                Target::Hold { joint } => {
+                    for k in 0..m.joints[joint].kind.dofs() {
+                        jac[(row + k, self.offset[joint] + k)] = 1.0;
+                        names.push(format!("joint \"{}\" held", m.joints[joint].name));
+                    }
+                }
             }
+            row += t.rows(m);
         }
         (r, jac, names)
     }
@@ -469,6 +499,15 @@ impl<'m> Solver<'m> {
     /// steps). On failure the configuration is restored.
     pub fn solve(&mut self, targets: &[Target]) -> Result<usize, AssemblyError> {
         for t in targets {
+            if let Target::Hold { joint } = *t {
+                if joint >= self.state.len() {
+                    return Err(AssemblyError {
+                        residual: f64::INFINITY,
+                        equation: format!("hold on joint #{joint}, which does not exist"),
+                        iterations: 0,
+                    });
+                }
+            }
             if let Target::Joint { joint, .. } = *t {
                 if joint >= self.state.len() || self.coordinate(joint).is_none() {
                     return Err(AssemblyError {
