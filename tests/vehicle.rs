@@ -386,3 +386,60 @@ fn the_derived_half_truck_carries_the_multibody_axle_loads() {
         );
     }
 }
+
+/// The roll-plane ride models (`control --model roll`, `roll-ifs`) are derived from this model
+/// (control::plants::derive_roll). Two independent routes each:
+/// - the front sprung mass (the lever rule over the model's links) is what the multibody front
+///   tyres carry at rest in the Rapier world less the front unsprung weight;
+/// - the IFS's roll stiffness at the wheels, k + 2 K_arb / T² per wheel (k the wheel rate of the
+///   compliance rig, K_arb from the kinematic twist of the anti-roll bar's coupling), is what
+///   the compliance roll sweep gives, where the coupling element acts in the static
+///   equilibrium.
+#[test]
+fn the_derived_roll_planes_match_the_multibody_truck() {
+    use truckdyn::control::plants::{RollPlane, RollVariant};
+    let dir = tempfile::tempdir().unwrap();
+    for (arg, variant) in [("rigid", RollVariant::RigidAxle), ("ifs", RollVariant::Ifs)] {
+        let p = truck_scene(
+            dir.path(),
+            &format!("front_suspension = \"{arg}\""),
+            &format!("[run]\nduration_s = 3.0\n{SOLVER}"),
+        );
+        let scene = Scene::load(&p).unwrap();
+        let rp = RollPlane::from_vehicle(&scene.model, variant).unwrap();
+        println!("{arg}: {rp:?}");
+        let unsprung = match variant {
+            RollVariant::RigidAxle => rp.axle.0,
+            RollVariant::Ifs => 2.0 * rp.m_wheel,
+        };
+        let multibody = settled_axle_loads(&scene)[0] / 9.81 - unsprung;
+        println!(
+            "{arg}: front sprung mass derived {:.1} kg, multibody {multibody:.1} kg",
+            rp.m_chassis
+        );
+        assert!(
+            (rp.m_chassis / multibody - 1.0).abs() < 0.003,
+            "{arg}: derived {} kg vs multibody {multibody} kg",
+            rp.m_chassis
+        );
+        assert!((rp.track - 2.04).abs() < 1e-9, "{arg}: track {}", rp.track);
+        if variant == RollVariant::Ifs {
+            use truckdyn::kinematics::characteristics::Axle;
+            use truckdyn::kinematics::compliance::{compliance_sweep, ComplianceKind};
+            let m = &scene.model;
+            let axle = Axle::new(m, "wheel_left", "wheel_right", "rack").unwrap();
+            let (t, _) =
+                compliance_sweep(m, &axle, ComplianceKind::Roll, &[-1000.0, 1000.0]).unwrap();
+            let per_wheel = 1.0 / t.gradient("travel_right_m").unwrap().abs();
+            let derived = rp.k_spring + 2.0 * rp.k_arb / rp.track.powi(2);
+            println!(
+                "ifs roll rate per wheel: derived {derived:.1} N/m (bar {:.0} N m/rad), compliance sweep {per_wheel:.1} N/m",
+                rp.k_arb
+            );
+            assert!(
+                (derived / per_wheel - 1.0).abs() < 1e-5,
+                "derived {derived} vs {per_wheel}"
+            );
+        }
+    }
+}

@@ -9,6 +9,7 @@
 //! damper's c·v), w the vector of road vertical velocities under the axles (m/s).
 
 pub mod derive;
+pub mod derive_roll;
 pub mod half;
 pub mod linearized;
 pub mod lumped;
@@ -169,8 +170,10 @@ impl RideModel {
                 ..Default::default()
             }),
             "half" => HalfTruck::shipped()?.model(),
-            "roll" | "roll-rigid" => RollPlane::default().model(RollVariant::RigidAxle),
-            "roll-ifs" => RollPlane::default().model(RollVariant::Ifs),
+            "roll" | "roll-rigid" => {
+                RollPlane::shipped(RollVariant::RigidAxle)?.model(RollVariant::RigidAxle)
+            }
+            "roll-ifs" => RollPlane::shipped(RollVariant::Ifs)?.model(RollVariant::Ifs),
             o => Err(Error::Input(format!(
                 "unknown ride model `{o}` (quarter, half, roll, roll-ifs)"
             ))),

@@ -49,8 +49,9 @@ pub struct RollPlane {
 }
 
 impl Default for RollPlane {
-    /// The half truck's front axle seen from ahead: 6 t sprung, the quarter truck's springs and
-    /// tyres, a 2.04 m track.
+    /// A generic front axle seen from ahead (6 t sprung, the quarter truck's springs and tyres, a
+    /// 2.04 m track), for unit tests; the ride models `roll` and `roll-ifs` are derived from the
+    /// multibody tractor ([`RollPlane::from_vehicle`]).
     fn default() -> Self {
         RollPlane {
             m_chassis: 6000.0,
