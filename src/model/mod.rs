@@ -4,13 +4,16 @@
 //! Nothing here knows about Rapier or Bevy. Poses are nalgebra `Isometry3<f64>`, SI units.
 
 mod attr;
+mod drake_ext;
 mod element;
 mod extensions;
 pub mod forward;
 mod joint_elements;
+mod leaf_element;
 mod load;
 mod mount_params;
 pub mod tir;
+mod tyre_element;
 pub mod tyre_params;
 mod urdf;
 mod validate;
@@ -304,6 +307,22 @@ impl Model {
     pub fn closed_dofs(&self) -> isize {
         let mimics = self.joints.iter().filter(|j| j.mimic.is_some()).count();
         self.tree_dofs() as isize - 3 * self.closures.len() as isize - mimics as isize
+    }
+
+    /// `root` and every link below it in the tree, parents before children.
+    pub fn subtree(&self, root: usize) -> Vec<usize> {
+        let mut out = vec![root];
+        let mut k = 0;
+        while k < out.len() {
+            let p = out[k];
+            for j in &self.joints {
+                if j.parent == p && !out.contains(&j.child) {
+                    out.push(j.child);
+                }
+            }
+            k += 1;
+        }
+        out
     }
 
     /// The joint whose child is `link`, if any.

@@ -71,20 +71,8 @@ impl Vehicle<'_> {
         (m, x, z, i)
     }
 
-    /// A link and every link below it in the tree.
     fn subtree(&self, root: usize) -> Vec<usize> {
-        let mut out = vec![root];
-        let mut k = 0;
-        while k < out.len() {
-            let p = out[k];
-            for j in &self.m.joints {
-                if j.parent == p && !out.contains(&j.child) {
-                    out.push(j.child);
-                }
-            }
-            k += 1;
-        }
-        out
+        self.m.subtree(root)
     }
 
     /// Elements whose name starts with `prefix`.

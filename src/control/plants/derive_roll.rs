@@ -99,18 +99,7 @@ impl Vehicle<'_> {
     }
 
     fn subtree(&self, root: usize) -> Vec<usize> {
-        let mut out = vec![root];
-        let mut k = 0;
-        while k < out.len() {
-            let p = out[k];
-            for j in &self.m.joints {
-                if j.parent == p && !out.contains(&j.child) {
-                    out.push(j.child);
-                }
-            }
-            k += 1;
-        }
-        out
+        self.m.subtree(root)
     }
 
     fn element(&self, name: &str) -> Option<&crate::model::ElementSpec> {

@@ -167,7 +167,7 @@ impl RideModel {
             // Like the other models: no base damping beside the controllable damper.
             "quarter" => lumped::quarter(&QuarterTruck {
                 c_s: 0.0,
-                ..Default::default()
+                ..QuarterTruck::shipped()?
             }),
             "half" => HalfTruck::shipped()?.model(),
             "roll" | "roll-rigid" => {

@@ -20,7 +20,9 @@ pub struct QuarterTruck {
 }
 
 impl Default for QuarterTruck {
-    /// The shipped quarter car's values (urdf/quarter_car.urdf), with a low base damping.
+    /// The shipped quarter car's values (urdf/quarter_car.urdf) written out, with a low base
+    /// damping, for unit tests; the ride model `quarter` reads them from the file
+    /// ([`QuarterTruck::shipped`]).
     fn default() -> Self {
         QuarterTruck {
             m_s: 3000.0,
@@ -103,6 +105,61 @@ impl QuarterTruck {
             d_u,
             d_w,
         }
+    }
+}
+
+/// The shipped quarter car (urdf/quarter_car.urdf), relative to the working directory.
+pub const QUARTER_CAR: &str = "urdf/quarter_car.urdf";
+
+impl QuarterTruck {
+    /// The quarter truck of a quarter-car model: the masses of its links `sprung` and
+    /// `unsprung`, the stiffness and damping of its spring–damper `suspension` and the stiffness
+    /// of its spring–damper `tyre` (urdf/quarter_car.urdf's names).
+    pub fn from_model(model: &crate::model::Model) -> crate::error::Result<QuarterTruck> {
+        use crate::error::Error;
+        use crate::model::ElementKind;
+        let mass = |name: &str| {
+            model
+                .link_index(name)
+                .and_then(|l| model.links[l].inertial)
+                .map(|i| i.mass)
+                .ok_or_else(|| {
+                    Error::Input(format!(
+                        "{}: the quarter truck needs a link `{name}` with a mass",
+                        model.source
+                    ))
+                })
+        };
+        let spring = |name: &str| match model.element_index(name).map(|e| &model.elements[e].kind) {
+            Some(ElementKind::SpringDamper {
+                stiffness, damping, ..
+            }) => Ok((*stiffness, *damping)),
+            _ => Err(Error::Input(format!(
+                "{}: the quarter truck needs a spring_damper `{name}`",
+                model.source
+            ))),
+        };
+        let (k_s, c_s) = spring("suspension")?;
+        Ok(QuarterTruck {
+            m_s: mass("sprung")?,
+            m_u: mass("unsprung")?,
+            k_s,
+            c_s,
+            k_t: spring("tyre")?.0,
+        })
+    }
+
+    /// The quarter truck of the shipped quarter car ([`QUARTER_CAR`], found from the working
+    /// directory or this crate's source folder).
+    pub fn shipped() -> crate::error::Result<QuarterTruck> {
+        let here = std::path::Path::new(QUARTER_CAR);
+        let path = if here.is_file() {
+            here.to_path_buf()
+        } else {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(QUARTER_CAR)
+        };
+        let model = crate::model::load(&path, &crate::model::LoadOptions::default())?;
+        Self::from_model(&model)
     }
 }
 
