@@ -204,7 +204,7 @@ fn sweeps_hold_a_floating_chassis() {
                 let fd = ["caster", "kpi", "scrub", "roll_centre"]
                     .iter()
                     .any(|n| c.contains(n));
-                let tol = if fd { 5e-8 } else { 1e-10 };
+                let tol = if fd { 5e-8 } else { 1e-11 };
                 assert!(
                     (x - y).abs() <= tol,
                     "{kind:?} {}: fixed {x}, floating {y}",
@@ -223,7 +223,7 @@ fn sweeps_hold_a_floating_chassis() {
         for (x_row, y_row) in a.rows.iter().zip(&b.rows) {
             for (k, (x, y)) in x_row.iter().zip(y_row).enumerate() {
                 assert!(
-                    (x - y).abs() <= 1e-10 * x.abs().max(1.0),
+                    (x - y).abs() <= 1e-11 * x.abs().max(1.0),
                     "{kind:?} compliance {}: fixed {x}, floating {y}",
                     a.columns[k]
                 );

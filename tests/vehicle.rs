@@ -417,12 +417,41 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
             "{arg}: front sprung mass derived {:.1} kg, multibody {multibody:.1} kg",
             rp.m_chassis
         );
+        // Measured: 0.08 % (rigid), 0.20 % (IFS: the arms' split between sprung and
+        // unsprung is a modelling choice the Rapier world does not make).
+        let bound = match variant {
+            RollVariant::RigidAxle => 0.0015,
+            RollVariant::Ifs => 0.003,
+        };
         assert!(
-            (rp.m_chassis / multibody - 1.0).abs() < 0.003,
+            (rp.m_chassis / multibody - 1.0).abs() < bound,
             "{arg}: derived {} kg vs multibody {multibody} kg",
             rp.m_chassis
         );
         assert!((rp.track - 2.04).abs() < 1e-9, "{arg}: track {}", rp.track);
+        // The figures docs/control.md states (to their rounding).
+        let documented: &[(&str, f64, f64)] = match variant {
+            RollVariant::RigidAxle => &[
+                ("m_chassis", rp.m_chassis, 6319.0),
+                ("i_chassis", rp.i_chassis, 3792.0),
+                ("axle mass", rp.axle.0, 765.0),
+                ("axle roll inertia", rp.axle.1, 502.0),
+                ("k_arb", rp.k_arb, 150e3),
+            ],
+            RollVariant::Ifs => &[
+                ("m_chassis", rp.m_chassis, 6581.0),
+                ("i_chassis", rp.i_chassis, 3860.0),
+                ("k_spring", rp.k_spring, 249e3),
+                ("m_wheel", rp.m_wheel, 265.0),
+                ("k_arb", rp.k_arb, 232e3),
+            ],
+        };
+        for (what, got, doc) in documented {
+            assert!(
+                (got / doc - 1.0).abs() < 0.003,
+                "{arg}: {what} {got} no longer the documented {doc}"
+            );
+        }
         if variant == RollVariant::Ifs {
             use truckdyn::kinematics::characteristics::Axle;
             use truckdyn::kinematics::compliance::{compliance_sweep, ComplianceKind};
@@ -437,7 +466,7 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
                 rp.k_arb
             );
             assert!(
-                (derived / per_wheel - 1.0).abs() < 1e-5,
+                (derived / per_wheel - 1.0).abs() < 5e-6,
                 "derived {derived} vs {per_wheel}"
             );
         }

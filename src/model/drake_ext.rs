@@ -117,13 +117,7 @@ pub(super) fn drake_bushing(src: &Src, model: &mut Model, n: roxmltree::Node) ->
         req(src, find("bushing_frameA")?, "name")?,
         req(src, find("bushing_frameC")?, "name")?
     );
-    validate::unique(
-        src,
-        n,
-        "force element",
-        &name,
-        model.elements.iter().map(|e| &e.name),
-    )?;
+    validate::unique_element(src, n, model, &name)?;
     model.elements.push(ElementSpec {
         name,
         kind: ElementKind::Bushing {

@@ -444,13 +444,7 @@ fn element(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<()> {
     }
     let a = attachment(src, model, n, "body_a")?;
     let b = attachment(src, model, n, "body_b")?;
-    validate::unique(
-        src,
-        n,
-        "force element",
-        &name,
-        model.elements.iter().map(|e| &e.name),
-    )?;
+    validate::unique_element(src, n, model, &name)?;
     if a.link == b.link {
         return Err(err(
             src,

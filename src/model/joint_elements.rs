@@ -67,13 +67,7 @@ pub(super) fn brake(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<
         ));
     }
     let circuit = n.attribute("circuit").unwrap_or("service").to_string();
-    validate::unique(
-        src,
-        n,
-        "force element",
-        &name,
-        model.elements.iter().map(|e| &e.name),
-    )?;
+    validate::unique_element(src, n, model, &name)?;
     let at = |l: usize| Attachment {
         link: l,
         pose: crate::model::Pose::identity(),
@@ -173,13 +167,7 @@ pub(super) fn joint_coupling(src: &Src, model: &mut Model, n: roxmltree::Node) -
     }
     let damping = non_negative(src, n, c_attr, opt_num(src, n, c_attr)?.unwrap_or(0.0))?;
     let assist = non_negative(src, n, "assist", opt_num(src, n, "assist")?.unwrap_or(0.0))?;
-    validate::unique(
-        src,
-        n,
-        "force element",
-        &name,
-        model.elements.iter().map(|e| &e.name),
-    )?;
+    validate::unique_element(src, n, model, &name)?;
     let link = |j: usize| Attachment {
         link: model.joints[j].child,
         pose: crate::model::Pose::identity(),

@@ -119,13 +119,7 @@ pub(super) fn tyre(src: &Src, model: &mut Model, n: roxmltree::Node) -> Result<(
         mirror,
         spin_inertia_kg_m2: spin_inertia,
     };
-    validate::unique(
-        src,
-        n,
-        "force element",
-        &name,
-        model.elements.iter().map(|e| &e.name),
-    )?;
+    validate::unique_element(src, n, model, &name)?;
     // Body A is the ground (the root, known after validation); the tyre acts on the wheel.
     let at_wheel = Attachment {
         link,

@@ -20,6 +20,22 @@ pub(super) fn unique<'a>(
     Ok(())
 }
 
+/// [`unique`] among the model's force elements.
+pub(super) fn unique_element(
+    src: &Src,
+    node: roxmltree::Node,
+    model: &Model,
+    name: &str,
+) -> Result<()> {
+    unique(
+        src,
+        node,
+        "force element",
+        name,
+        model.elements.iter().map(|e| &e.name),
+    )
+}
+
 /// Resolves a link name used by `node`'s attribute `what`.
 pub(super) fn link_ref(
     src: &Src,

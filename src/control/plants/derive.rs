@@ -30,6 +30,16 @@ pub const FIFTH_MOUNTS: (f64, f64) = (6.0e6, 3.0e4);
 /// Kingpin coupling compliance of the lumped model (N/m, N s/m): lumped-only.
 pub const COUPLING: (f64, f64) = (2.0e7, 5.0e4);
 
+/// The link `name` of the vehicle model `m`, or an error saying that `who` needs it.
+pub(super) fn vehicle_link(m: &Model, name: &str, who: &str) -> Result<usize> {
+    m.link_index(name).ok_or_else(|| {
+        Error::Input(format!(
+            "{}: {who} needs a link `{name}` (the tractor-semitrailer's)",
+            m.source
+        ))
+    })
+}
+
 struct Vehicle<'m> {
     m: &'m Model,
     poses: Vec<Pose>,
@@ -37,12 +47,7 @@ struct Vehicle<'m> {
 
 impl Vehicle<'_> {
     fn link(&self, name: &str) -> Result<usize> {
-        self.m.link_index(name).ok_or_else(|| {
-            Error::Input(format!(
-                "{}: the half truck needs a link `{name}` (the tractor-semitrailer's)",
-                self.m.source
-            ))
-        })
+        vehicle_link(self.m, name, "the half truck")
     }
 
     /// (mass, world centre of mass x, z, pitch inertia about the own centre of mass).

@@ -67,12 +67,7 @@ struct Vehicle<'m> {
 
 impl Vehicle<'_> {
     fn link(&self, name: &str) -> Result<usize> {
-        self.m.link_index(name).ok_or_else(|| {
-            Error::Input(format!(
-                "{}: the roll-plane model needs a link `{name}` (the tractor-semitrailer's)",
-                self.m.source
-            ))
-        })
+        super::derive::vehicle_link(self.m, name, "the roll-plane model")
     }
 
     fn body(&self, l: usize) -> Body {
@@ -139,18 +134,7 @@ impl RollPlane {
     /// from the working directory or this crate's source folder) with the front suspension of
     /// `variant`: [`RollPlane::from_vehicle`].
     pub fn shipped(variant: RollVariant) -> Result<RollPlane> {
-        let here = std::path::Path::new(super::half::VEHICLE);
-        let path = if here.is_file() {
-            here.to_path_buf()
-        } else {
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(super::half::VEHICLE)
-        };
-        if !path.is_file() {
-            return Err(Error::Input(format!(
-                "the roll-plane model is derived from {}: run from the repository root",
-                super::half::VEHICLE
-            )));
-        }
+        let path = super::shipped_file(super::half::VEHICLE, "the roll-plane model")?;
         Self::from_file(&path, variant)
     }
 

@@ -95,17 +95,7 @@ impl HalfTruck {
     /// ([`VEHICLE`], found from the working directory or, failing that, from this crate's
     /// source folder): [`HalfTruck::from_vehicle`].
     pub fn shipped() -> Result<HalfTruck> {
-        let here = std::path::Path::new(VEHICLE);
-        let path = if here.is_file() {
-            here.to_path_buf()
-        } else {
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(VEHICLE)
-        };
-        if !path.is_file() {
-            return Err(crate::error::Error::Input(format!(
-                "the half truck is derived from {VEHICLE}: run from the repository root"
-            )));
-        }
+        let path = super::shipped_file(VEHICLE, "the half truck")?;
         Self::from_file(&path)
     }
 

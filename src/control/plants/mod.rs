@@ -18,6 +18,24 @@ pub mod roll;
 
 pub use half::HalfTruck;
 pub use quarter::QuarterTruck;
+
+/// A shipped model file `rel` (relative to the repository root), found from the working
+/// directory or, failing that, from this crate's source folder; `who` names the ride model
+/// derived from it in the error.
+pub(crate) fn shipped_file(rel: &str, who: &str) -> Result<std::path::PathBuf> {
+    let here = std::path::Path::new(rel);
+    let path = if here.is_file() {
+        here.to_path_buf()
+    } else {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+    };
+    if !path.is_file() {
+        return Err(Error::Input(format!(
+            "{who} is derived from {rel}: run from the repository root"
+        )));
+    }
+    Ok(path)
+}
 pub use roll::{RollPlane, RollVariant};
 
 use crate::error::{Error, Result};

@@ -152,12 +152,7 @@ impl QuarterTruck {
     /// The quarter truck of the shipped quarter car ([`QUARTER_CAR`], found from the working
     /// directory or this crate's source folder).
     pub fn shipped() -> crate::error::Result<QuarterTruck> {
-        let here = std::path::Path::new(QUARTER_CAR);
-        let path = if here.is_file() {
-            here.to_path_buf()
-        } else {
-            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(QUARTER_CAR)
-        };
+        let path = super::shipped_file(QUARTER_CAR, "the quarter truck")?;
         let model = crate::model::load(&path, &crate::model::LoadOptions::default())?;
         Self::from_model(&model)
     }
