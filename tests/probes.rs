@@ -3,7 +3,7 @@
 //! rim point's velocity (0, ω r, 0) and centripetal acceleration (−ω² r, 0, 0) in the disc's
 //! axes, rotating vectors in the world's); the `joint_servo` input against a spring's statics,
 //! natural frequency and forced response; the cone-track clearance of a spinning box against
-//! its corners' closed form.
+//! its corners' closed form; a recorded CSV reads back bit for bit.
 mod common;
 
 use truckdyn::scene::Scene;
@@ -299,4 +299,49 @@ fn the_gate_clearance_of_a_spinning_box_is_its_corners_closed_form() {
         e.contains("driver.path") && e.contains("vehicle_width_m = 0.1"),
         "{e}"
     );
+}
+
+#[test]
+fn a_recorded_csv_reads_back_bit_for_bit() {
+    // The recorder writes each value's shortest round-trip digits: reading the file gives the
+    // very f64 recorded (a replay shows the run exactly), at the extremes of the format too:
+    // negative zero, the smallest subnormal, the largest finite value, thirds, NaN (no value).
+    let values = [
+        0.0,
+        -0.0,
+        1.0 / 3.0,
+        -2.0 / 3.0,
+        std::f64::consts::PI,
+        5e-324,
+        2.2250738585072014e-308,
+        f64::MAX,
+        -1.0e-7,
+        123456789.12345679,
+        0.1 + 0.2,
+        f64::NAN,
+    ];
+    let rec = truckdyn::sim::probes::Recorder {
+        columns: vec!["t_s".into(), "a_m".into(), "b_m_s".into()],
+        rows: values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| vec![i as f64 * 0.001, *v, -v / 7.0])
+            .collect(),
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("timeseries.csv");
+    rec.write_csv(std::fs::File::create(&path).unwrap())
+        .unwrap();
+    let t = truckdyn::table::Table::read(&path).unwrap();
+    for (c, name) in rec.columns.iter().enumerate() {
+        let read = t.column_with_gaps(name).unwrap();
+        assert_eq!(read.len(), values.len());
+        for (r, row) in rec.rows.iter().enumerate() {
+            let (want, got) = (row[c], read[r]);
+            assert!(
+                want.to_bits() == got.to_bits() || (want.is_nan() && got.is_nan()),
+                "{name} row {r}: wrote {want:e}, read {got:e}"
+            );
+        }
+    }
 }

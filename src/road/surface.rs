@@ -54,6 +54,8 @@ pub struct ProfileSurface {
     y_right: f64,
     /// 1/dx for uniformly sampled profiles (direct indexing), else 0.
     inv_dx: f64,
+    /// 1/(`y_left` − `y_right`): the left track's weight per metre across.
+    inv_width: f64,
 }
 
 impl ProfileSurface {
@@ -66,6 +68,7 @@ impl ProfileSurface {
             y_left,
             y_right,
             inv_dx,
+            inv_width: 1.0 / (y_left - y_right),
         }
     }
 
@@ -138,7 +141,7 @@ impl ProfileSurface {
             return zl;
         }
         let zr = at(&tracks[1]);
-        let u = (y - self.y_right) / (self.y_left - self.y_right);
+        let u = (y - self.y_right) * self.inv_width;
         if u <= 0.0 {
             zr
         } else if u >= 1.0 {
@@ -177,28 +180,61 @@ impl Surface for ProfileSurface {
             }
             return;
         }
+        let tracks = &self.profile.tracks;
+        if tracks.len() > 2 || tracks.iter().any(|t| t.len() != n) {
+            // (not built by the profile readers; the general path)
+            for (k, z) in out.iter_mut().enumerate() {
+                let s = (k as f64 - centre as f64) * step;
+                *z = self.height(px + s * hx, py + s * hy);
+            }
+            return;
+        }
+        let zl = &tracks[0][..];
+        let zr = tracks.get(1).map(|t| &t[..]);
+        let (x_first, x_last) = (x[0], x[n - 1]);
         // The samples move monotonically along the profile: walk the segment index from the
-        // last one instead of locating every sample (the same segment, hence the same value).
-        let mut i: Option<usize> = None;
+        // last one instead of locating every sample (the same segment, hence the same value
+        // as `height`, whose arithmetic this loop repeats).
+        let mut seg: Option<usize> = None;
         for (k, z) in out.iter_mut().enumerate() {
             let s = (k as f64 - centre as f64) * step;
             let (xw, yw) = (px + s * hx, py + s * hy);
             let d = xw - self.x0;
-            let Some(mut seg) = i.filter(|_| d > x[0] && d < x[n - 1]) else {
-                // the first sample, and any beyond the ends: located directly
-                let (j, f, _) = self.locate(d);
-                *z = self.height_at(j, f, yw);
-                i = Some(j);
-                continue;
+            let i = match seg {
+                Some(mut i) if d > x_first && d < x_last => {
+                    while i + 1 < n - 1 && d >= x[i + 1] {
+                        i += 1;
+                    }
+                    while i > 0 && d < x[i] {
+                        i -= 1;
+                    }
+                    i
+                }
+                _ => {
+                    // the first sample, and any beyond the ends: located directly
+                    let (j, f, _) = self.locate(d);
+                    *z = self.height_at(j, f, yw);
+                    seg = Some(j);
+                    continue;
+                }
             };
-            while seg + 1 < n - 1 && d >= x[seg + 1] {
-                seg += 1;
-            }
-            while seg > 0 && d < x[seg] {
-                seg -= 1;
-            }
-            *z = self.height_at(seg, (d - x[seg]) / (x[seg + 1] - x[seg]), yw);
-            i = Some(seg);
+            seg = Some(i);
+            let f = (d - x[i]) / (x[i + 1] - x[i]);
+            let a = zl[i] + f * (zl[i + 1] - zl[i]);
+            *z = match zr {
+                None => a,
+                Some(zr) => {
+                    let b = zr[i] + f * (zr[i + 1] - zr[i]);
+                    let u = (yw - self.y_right) * self.inv_width;
+                    if u <= 0.0 {
+                        b
+                    } else if u >= 1.0 {
+                        a
+                    } else {
+                        b + u * (a - b)
+                    }
+                }
+            };
         }
     }
 
@@ -213,7 +249,7 @@ impl Surface for ProfileSurface {
         }
         let (zr, sr) = self.track(1, i, f, inside);
         let w = self.y_left - self.y_right;
-        let u = (y - self.y_right) / w;
+        let u = (y - self.y_right) * self.inv_width;
         if u <= 0.0 {
             (zr, sr, 0.0)
         } else if u >= 1.0 {
@@ -278,23 +314,17 @@ mod tests {
     #[test]
     fn heights_along_a_line_are_the_heights_at_its_points() {
         // The walked segment index gives bit for bit `height` at every sample: forwards,
-        // backwards, across the tracks, over the ends, on a uniform and a non-uniform profile.
+        // backwards, across the tracks, over the ends, on a uniform and a non-uniform profile
+        // of one and of two tracks.
         let uniform: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
         let ragged: Vec<f64> = (0..200)
             .map(|i| i as f64 * 0.05 + 0.01 * (i % 3) as f64)
             .collect();
-        for x in [uniform, ragged] {
+        for (x, two) in [(uniform.clone(), true), (ragged, true), (uniform, false)] {
             let zl: Vec<f64> = x.iter().map(|v| (3.0 * v).sin() * 0.01).collect();
             let zr: Vec<f64> = x.iter().map(|v| (2.0 * v).cos() * 0.01).collect();
-            let s = ProfileSurface::new(
-                Profile {
-                    x,
-                    tracks: vec![zl, zr],
-                },
-                -3.0,
-                1.0,
-                -1.0,
-            );
+            let tracks = if two { vec![zl, zr] } else { vec![zl] };
+            let s = ProfileSurface::new(Profile { x, tracks }, -3.0, 1.0, -1.0);
             let mut out = vec![0.0; 131];
             for (p, h) in [
                 ((-3.2, 0.2), (1.0, 0.0)),

@@ -364,18 +364,14 @@ impl Recorder {
     pub fn write_csv<W: std::io::Write>(&self, w: W) -> std::result::Result<(), csv::Error> {
         let mut wr = csv::Writer::from_writer(w);
         wr.write_record(&self.columns)?;
-        let mut buf = String::with_capacity(32);
+        // Every value at full round-trip precision (the shortest digits that read back to
+        // the same f64: a replay or a reread gives the recorded run bit for bit). `ryu` is
+        // several times faster than `{:.9e}`'s exact-precision formatting, which took 12 % of
+        // a ride run's wall time.
+        let mut buf = ryu::Buffer::new();
         for r in &self.rows {
-            // Time at full (round-trip) precision, values at 10 significant digits.
-            for (i, v) in r.iter().enumerate() {
-                use std::fmt::Write;
-                buf.clear();
-                let _ = if i == 0 {
-                    write!(buf, "{v}")
-                } else {
-                    write!(buf, "{v:.9e}")
-                };
-                wr.write_field(&buf)?;
+            for v in r {
+                wr.write_field(buf.format(*v))?;
             }
             wr.write_record(None::<&[u8]>)?;
         }
