@@ -506,6 +506,44 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
                 (derived / per_wheel - 1.0).abs() < 5e-6,
                 "derived {derived} vs {per_wheel}"
             );
+            // The damper: the wheel damping is c (dL/dz)², dL/dz the coil-over's velocity
+            // ratio, here a central difference of its length over ±0.1 mm of wheel travel on
+            // the kinematic solver; by virtual work it is also the rig's design load over the
+            // coil's preload (the xacro's ifs_force_ratio, which sizes the damper). data.xacro
+            // asks 12 kN s/m at the wheel. Measured: both ratios 0.562043 (six digits alike), 12.002
+            // kN s/m.
+            let coil = m
+                .elements
+                .iter()
+                .find(|e| e.name == "coilover_left")
+                .unwrap();
+            let ElementKind::SpringDamper {
+                damping, preload, ..
+            } = coil.kind
+            else {
+                panic!("coilover_left is not a spring-damper")
+            };
+            let mut kin = truckdyn::kinematics::solver::Solver::new(m);
+            let mut length = |dz: f64| {
+                kin.solve(&axle.targets([dz, dz], 0.0)).unwrap();
+                let p = kin.poses();
+                let a = p[coil.a.link] * nalgebra::Point3::from(coil.a.pose.translation.vector);
+                let b = p[coil.b.link] * nalgebra::Point3::from(coil.b.pose.translation.vector);
+                (a - b).norm()
+            };
+            let h = 1e-4;
+            let ratio = (length(-h) - length(h)) / (2.0 * h);
+            let rig = truckdyn::kinematics::compliance::ComplianceRig::new(m, &axle).unwrap();
+            let virtual_work = rig.design_load[0] / preload;
+            let c_wheel = damping * ratio * ratio;
+            println!(
+                "ifs coil-over velocity ratio {ratio:.6} (design load / preload {virtual_work:.6}), wheel damping {c_wheel:.1} N s/m"
+            );
+            assert!(
+                (ratio / virtual_work - 1.0).abs() < 1e-5,
+                "{ratio} vs {virtual_work}"
+            );
+            assert!((c_wheel / 12e3 - 1.0).abs() < 5e-4, "{c_wheel}");
         }
     }
 }

@@ -49,22 +49,24 @@
 
   <xacro:if value="${ifs}">
     <!-- The IFS at the truck's track and ride height. The coil-over's rate, damping and
-         preload and the anti-roll bar's rate come from data.xacro's wheel rates through two
+         preload and the anti-roll bar's rate come from data.xacro's wheel rates through three
          ratios of the linkage at the design pose, measured (they follow from the hardpoints;
          tests/vehicle.rs re-measures them and fails when they drift): ifs_motion_ratio, the
-         square root of wheel rate over coil rate of the compliance rig, and arm_rate, the
-         lower arm's rotation per wheel travel (rad/m). The preload and the damper use the
-         same ratio, although the coil's force ratio (the rig's design load over the preload)
-         is 0.562 - the ratio falls in bump while the coil is preloaded - because the spring
-         also carries part of the arms' own weight and the two nearly offset: at rest the front
-         holds its design height within 0.4 mm (tests/vehicle.rs). The wheel damping comes out
-         12.6 kN s/m instead of data.xacro's 12 (not yet corrected). -->
+         square root of wheel rate over coil rate of the compliance rig; ifs_force_ratio, the
+         coil-over's velocity ratio dL/dz (equal, by virtual work, to the rig's design load
+         over the preload), which sizes the damper; and arm_rate, the lower arm's rotation per
+         wheel travel (rad/m). The rate ratio is the smaller because the velocity ratio falls
+         in bump while the coil is preloaded. The preload is sized through the rate ratio:
+         that is 2.6 % above the sprung share through the force ratio, about the part of the
+         arms' own weight the coil also carries, and at rest the front holds its design height
+         within 0.4 mm (tests/vehicle.rs). -->
     <xacro:property name="ifs_motion_ratio" value="0.548"/>
+    <xacro:property name="ifs_force_ratio" value="0.5620"/>
     <xacro:property name="arm_rate" value="1.857"/>
     <xacro:property name="track" value="${front_track}"/>
     <xacro:property name="wheel_radius" value="${z_front_wheel}"/>
     <xacro:property name="spring_k" value="${front_spring_k / ifs_motion_ratio**2}"/>
-    <xacro:property name="damper_c" value="${front_axle_damping / ifs_motion_ratio**2}"/>
+    <xacro:property name="damper_c" value="${front_axle_damping / ifs_force_ratio**2}"/>
     <xacro:property name="roll_k" value="${front_roll_k}"/>
     <xacro:property name="coilover_preload" value="${(m_front_sprung + m_ifs_subframe) * g / 2 / ifs_motion_ratio}"/>
     <xacro:include filename="subsystems/ifs.xacro"/>

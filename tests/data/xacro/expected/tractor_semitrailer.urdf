@@ -327,7 +327,7 @@
     <drake:ball_constraint_p_BQ value="-0.25 -0.06999999999999995 0.13"/>
   </drake:ball_constraint>
   <!-- Coil-over between the parent and the lower wishbone. -->
-  <truckdyn:spring_damper damping="39959.50769886514" name="coilover_left" preload="58202.8598174144" stiffness="998987.6924716285">
+  <truckdyn:spring_damper damping="37993.43979939463" name="coilover_left" preload="58202.8598174144" stiffness="998987.6924716285">
     <truckdyn:body_a link="frame" xyz="0 0.7 1.0"/>
     <truckdyn:body_b link="lower_arm_left" xyz="0.0 0.30000000000000004 -0.04600000000000004"/>
   </truckdyn:spring_damper>
@@ -427,7 +427,7 @@
     <drake:ball_constraint_p_BQ value="-0.25 0.06999999999999995 0.13"/>
   </drake:ball_constraint>
   <!-- Coil-over between the parent and the lower wishbone. -->
-  <truckdyn:spring_damper damping="39959.50769886514" name="coilover_right" preload="58202.8598174144" stiffness="998987.6924716285">
+  <truckdyn:spring_damper damping="37993.43979939463" name="coilover_right" preload="58202.8598174144" stiffness="998987.6924716285">
     <truckdyn:body_a link="frame" xyz="0 -0.7 1.0"/>
     <truckdyn:body_b link="lower_arm_right" xyz="0.0 -0.30000000000000004 -0.04600000000000004"/>
   </truckdyn:spring_damper>
