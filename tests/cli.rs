@@ -946,6 +946,20 @@ fn run_flags_change_the_road_speed_and_duration() {
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(text(&o.stderr).contains(what), "{}", text(&o.stderr));
     }
+    // The lane change takes the same two overrides for all its scenes, refused alike.
+    for (flags, what) in [
+        (
+            vec!["--speed-kmh", "300"],
+            "--speed-kmh: 300 must be in [0, 250] km/h",
+        ),
+        (vec!["--duration", "0"], "--duration: 0 must be positive"),
+    ] {
+        let mut args = vec!["handling", "lane-change", "scenes/lane_change_ifs.toml"];
+        args.extend(flags);
+        let o = truckdyn(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(text(&o.stderr).contains(what), "{}", text(&o.stderr));
+    }
 }
 
 #[test]

@@ -383,6 +383,10 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     let mut scene = Scene::load(&common::repo("scenes/handling_solo_ifs.toml")).unwrap();
     scene.spec.run.duration_s = 12.0;
     scene.spec.driver = Some(truckdyn::scene::file::DriverSection {
+        law: "pure_pursuit".into(),
+        preview_points: 10,
+        yaw_lag_s: 1.0,
+        smoothing: 10.0,
         joint: "steering_wheel".into(),
         body: "frame".into(),
         reference_m: -3.7,
@@ -414,6 +418,34 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     );
     assert!((y - 3.5).abs() < 0.02, "{y}");
     assert!(yaw.to_degrees().abs() < 0.1, "{yaw}");
+}
+
+/// The preview driver (optimal preview control on MacAdam's internal model, a steering
+/// sequence over 1.5 s) takes the ISO 3888-1 track at 40 km/h with the IFS combination: it
+/// passes all three gates without touching a cone line (0.098 m least clearance, measured),
+/// where pure pursuit on the same centre line hits two of them (−0.25 m, docs/handling.md).
+#[test]
+fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
+    let mut scene = Scene::load(&common::repo("scenes/iso3888_1_preview_ifs.toml")).unwrap();
+    scene.spec.run.duration_s = 24.0;
+    let v = scene.spec.vehicle.as_mut().unwrap();
+    v.speed_m_s = Some(40.0 / 3.6);
+    v.speed_control.as_mut().unwrap().target_m_s = Some(40.0 / 3.6);
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let (_, f) = truckdyn::handling::lane_change::lane_change(
+        &scene,
+        &parts,
+        Some("trailer_axle_3"),
+        &mut |_| {},
+    )
+    .unwrap();
+    println!("{f:?}");
+    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
+    assert!(
+        f.min_gate_clearance_m > 0.05,
+        "least clearance {}",
+        f.min_gate_clearance_m
+    );
 }
 
 /// The same response from two inputs: the steering wheel's angle held by the servo, or a torque

@@ -302,6 +302,54 @@ fn the_gate_clearance_of_a_spinning_box_is_its_corners_closed_form() {
 }
 
 #[test]
+fn bad_steering_laws_are_refused_with_their_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("m.urdf"),
+        r#"<robot name="m">
+  <link name="ground"/>
+  <link name="body"><inertial><mass value="10"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="steer" type="continuous"><parent link="ground"/><child link="body"/><axis xyz="0 0 1"/></joint>
+</robot>"#,
+    )
+    .unwrap();
+    let base = "model = \"m.urdf\"\n[run]\nduration_s = 0.1\n\
+        [driver]\njoint = \"steer\"\nbody = \"body\"\npreview_s = 1.0\nwheelbase_m = 1.0\n\
+        steering_ratio = 1.0\nLAW\n\
+        path = { type = \"lane_change\", start_m = 0.0, offset_m = 1.0, transition_m = 10.0 }\n";
+    for (law, key, value) in [
+        ("law = \"mpc\"", "driver.law", "mpc"),
+        (
+            "law = \"preview\"\npreview_points = 0",
+            "driver.preview_points",
+            "0",
+        ),
+        (
+            "law = \"preview\"\nyaw_lag_s = -0.5",
+            "driver.yaw_lag_s",
+            "-0.5",
+        ),
+        (
+            "law = \"preview\"\nsmoothing = nan",
+            "driver.smoothing",
+            "NaN",
+        ),
+    ] {
+        let p = dir.path().join("s.toml");
+        std::fs::write(&p, base.replace("LAW", law)).unwrap();
+        let e = Scene::load(&p)
+            .and_then(|s| s.run(&mut |_| {}))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(key) && e.contains(value), "{law}: {e}");
+    }
+    // The same scene with a good preview law runs.
+    let p = dir.path().join("s.toml");
+    std::fs::write(&p, base.replace("LAW", "law = \"preview\"")).unwrap();
+    Scene::load(&p).unwrap().run(&mut |_| {}).unwrap();
+}
+
+#[test]
 fn a_recorded_csv_reads_back_bit_for_bit() {
     // The recorder writes each value's shortest round-trip digits: reading the file gives the
     // very f64 recorded (a replay shows the run exactly), at the extremes of the format too:

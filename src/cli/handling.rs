@@ -36,7 +36,7 @@ pub enum HandlingTool {
     /// with --out: brake_<scene>.csv (the record) and braking.json.
     Brake(BrakeArgs),
     /// Closed-loop lane change (ISO 14791 for articulated vehicles): each scene's [driver]
-    /// (pure pursuit on its path) steers while the speed controller holds the speed (scenes in
+    /// (pure pursuit or preview control on its path) steers while the speed controller holds the speed (scenes in
     /// parallel). Prints the largest path error of the tractor's front axle and of the
     /// semitrailer's rearmost axle (m), the peak lateral accelerations at the tractor's and
     /// semitrailer's centres of mass (m/s²) and the rearward amplification, the peak yaw rate
@@ -61,6 +61,13 @@ pub struct LaneChangeArgs {
     /// The vehicle's parts.
     #[command(flatten)]
     pub parts: PartsArgs,
+    /// Vehicle speed, km/h, for every scene: [vehicle] speed_m_s and the speed controller's
+    /// target.
+    #[arg(long, value_name = "KM_H")]
+    pub speed_kmh: Option<f64>,
+    /// Simulated time, s, for every scene (instead of run.duration_s).
+    #[arg(long, value_name = "SECONDS")]
+    pub duration: Option<f64>,
     /// Output folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -250,7 +257,15 @@ pub(super) fn run(tool: &HandlingTool) -> Result<()> {
 }
 
 fn lane_change_cmd(a: &LaneChangeArgs) -> Result<()> {
-    let (scenes, parts) = a.parts.load_all(&a.scenes)?;
+    let (mut scenes, parts) = a.parts.load_all(&a.scenes)?;
+    for s in &mut scenes {
+        if let Some(v) = a.speed_kmh {
+            super::run::set_speed(s, v)?;
+        }
+        if let Some(d) = a.duration {
+            super::run::set_duration(s, d)?;
+        }
+    }
     let t0 = std::time::Instant::now();
     let results: Vec<_> = scenes
         .par_iter()

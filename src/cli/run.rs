@@ -44,19 +44,7 @@ impl RunArgs {
         let mut scene = Scene::load_with(&self.scene, &self.set)?;
         let bad = |flag: &str, msg: String| Error::Input(format!("{flag}: {msg}"));
         if let Some(v) = self.speed_kmh {
-            if !(v.is_finite() && (0.0..=250.0).contains(&v)) {
-                return Err(bad("--speed-kmh", format!("{v} must be in [0, 250] km/h")));
-            }
-            let veh = scene.spec.vehicle.as_mut().ok_or_else(|| {
-                bad(
-                    "--speed-kmh",
-                    format!("{} has no [vehicle] section", scene.file),
-                )
-            })?;
-            veh.speed_m_s = Some(v / 3.6);
-            if let Some(c) = veh.speed_control.as_mut() {
-                c.target_m_s = Some(v / 3.6);
-            }
+            set_speed(&mut scene, v)?;
         }
         if self.road_class.is_some() || self.road_seed.is_some() || self.road_file.is_some() {
             let road = scene.spec.road.get_or_insert_with(|| {
@@ -86,13 +74,37 @@ impl RunArgs {
                 .map_err(|e| Error::Input(format!("{}: {e}", scene.file)))?;
         }
         if let Some(d) = self.duration {
-            if !(d > 0.0 && d.is_finite()) {
-                return Err(bad("--duration", format!("{d} must be positive")));
-            }
-            scene.spec.run.duration_s = d;
+            set_duration(&mut scene, d)?;
         }
         Ok(scene)
     }
+}
+
+/// `--speed-kmh`: the scene's [vehicle] initial speed and its speed controller's target.
+pub(super) fn set_speed(scene: &mut Scene, v: f64) -> Result<()> {
+    let bad = |msg: String| Error::Input(format!("--speed-kmh: {msg}"));
+    if !(v.is_finite() && (0.0..=250.0).contains(&v)) {
+        return Err(bad(format!("{v} must be in [0, 250] km/h")));
+    }
+    let veh = scene
+        .spec
+        .vehicle
+        .as_mut()
+        .ok_or_else(|| bad(format!("{} has no [vehicle] section", scene.file)))?;
+    veh.speed_m_s = Some(v / 3.6);
+    if let Some(c) = veh.speed_control.as_mut() {
+        c.target_m_s = Some(v / 3.6);
+    }
+    Ok(())
+}
+
+/// `--duration`: the scene's simulated time.
+pub(super) fn set_duration(scene: &mut Scene, d: f64) -> Result<()> {
+    if !(d > 0.0 && d.is_finite()) {
+        return Err(Error::Input(format!("--duration: {d} must be positive")));
+    }
+    scene.spec.run.duration_s = d;
+    Ok(())
 }
 
 pub(super) fn run(a: &RunArgs) -> Result<()> {

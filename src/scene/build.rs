@@ -215,7 +215,7 @@ impl Scene {
     }
 
     /// The `[driver]` section as the world's path-following driver.
-    fn path_driver(&self) -> Result<Option<crate::sim::driver::PursuitDriver>> {
+    fn path_driver(&self) -> Result<Option<crate::sim::driver::PathDriver>> {
         let Some(d) = &self.spec.driver else {
             return Ok(None);
         };
@@ -266,12 +266,48 @@ impl Scene {
                 format!("{} must be a multiple of solver.dt_s = {dt}", d.sample_s),
             ));
         }
+        use crate::sim::driver::SteeringLaw;
+        let law = match d.law.as_str() {
+            "pure_pursuit" => SteeringLaw::PurePursuit,
+            "preview" => {
+                if !(1..=1000).contains(&d.preview_points) {
+                    return Err(self.err(
+                        "driver.preview_points",
+                        format!("{} must be 1 to 1000", d.preview_points),
+                    ));
+                }
+                if !(d.yaw_lag_s >= 0.0 && d.yaw_lag_s.is_finite()) {
+                    return Err(self.err(
+                        "driver.yaw_lag_s",
+                        format!("{} must be finite and not negative", d.yaw_lag_s),
+                    ));
+                }
+                if !(d.smoothing >= 0.0 && d.smoothing.is_finite()) {
+                    return Err(self.err(
+                        "driver.smoothing",
+                        format!("{} must be finite and not negative", d.smoothing),
+                    ));
+                }
+                SteeringLaw::Preview {
+                    points: d.preview_points,
+                    yaw_lag_s: d.yaw_lag_s,
+                    smoothing: d.smoothing,
+                }
+            }
+            o => {
+                return Err(self.err(
+                    "driver.law",
+                    format!("\"{o}\": `pure_pursuit` or `preview`"),
+                ))
+            }
+        };
         let path = self.path(&d.path)?;
-        Ok(Some(crate::sim::driver::PursuitDriver {
-            params: crate::sim::driver::PursuitParams {
+        Ok(Some(crate::sim::driver::PathDriver {
+            params: crate::sim::driver::DriverParams {
                 joint,
                 body,
                 reference_m: d.reference_m,
+                law,
                 preview_s: d.preview_s,
                 min_preview_m: d.min_preview_m,
                 wheelbase_m: d.wheelbase_m,

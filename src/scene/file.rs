@@ -53,10 +53,24 @@ pub struct SceneFile {
     pub driver: Option<DriverSection>,
 }
 
-/// `[driver]`: pure pursuit on a preview point (sim::driver::PursuitDriver).
+/// `[driver]`: pure pursuit on a preview point or MacAdam's optimal preview control
+/// (sim::driver::PathDriver).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DriverSection {
+    /// The steering law: `pure_pursuit` (default) or `preview` (MacAdam).
+    #[serde(default = "default_law")]
+    pub law: String,
+    /// `preview`: instants over the preview window (default 10).
+    #[serde(default = "default_preview_points")]
+    pub preview_points: usize,
+    /// `preview`: the internal model's yaw-rate lag, s (default 1.0, what the
+    /// tractor-semitrailer needs: docs/handling.md).
+    #[serde(default = "default_yaw_lag")]
+    pub yaw_lag_s: f64,
+    /// `preview`: weight of the steering sequence's smoothness (default 10).
+    #[serde(default = "default_smoothing")]
+    pub smoothing: f64,
     /// The steering-wheel joint (default `steering_wheel`).
     #[serde(default = "default_steering_joint")]
     pub joint: String,
@@ -127,6 +141,19 @@ pub enum PathSection {
         #[serde(default = "default_side")]
         side: String,
     },
+}
+
+fn default_law() -> String {
+    "pure_pursuit".into()
+}
+fn default_preview_points() -> usize {
+    10
+}
+fn default_yaw_lag() -> f64 {
+    1.0
+}
+fn default_smoothing() -> f64 {
+    10.0
 }
 
 fn default_side() -> String {

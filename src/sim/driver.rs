@@ -1,5 +1,6 @@
-//! A closed-loop path-following driver: pure pursuit on a preview point, steering through the
-//! steering-wheel joint's servo.
+//! A closed-loop path-following driver steering through the steering-wheel joint's servo: pure
+//! pursuit on a preview point, or MacAdam's optimal preview control on an internal vehicle
+//! model ([`SteeringLaw`]).
 
 /// A path in the road plane: the lateral position y(x) (m) of its centre line against the
 /// world x (m), with its slope dy/dx — small heading angles (lane changes, not U-turns).
@@ -37,21 +38,58 @@ impl Path for LaneChange {
     }
 }
 
-/// Pure pursuit (Coulter): the reference point P on the vehicle's longitudinal axis
+/// How the driver turns the path ahead into a steering-wheel angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SteeringLaw {
+    /// Pure pursuit (Coulter): α the angle between the vehicle's heading and PG (G the
+    /// preview point on the path `max(u T_p, L_min)` ahead of P along x): the path curvature
+    /// κ = 2 sin α / |PG|, the road-wheel angle δ = atan(L κ) + K u² κ.
+    PurePursuit,
+    /// Optimal preview control after MacAdam (1980, 1981): the road-wheel angles that
+    /// minimise the squared lateral error between the path and the motion of P that an
+    /// internal vehicle model predicts at n instants η_k = k h over the preview window
+    /// (h = T / n, T = max(T_p, L_min / u), the path read at x_P + u cos ψ η_k); the first is
+    /// steered and the optimum is sought again at the next sample. MacAdam holds one angle over
+    /// the window, which cuts corners as pure pursuit does (the larger T, the more); here the
+    /// angle δ_j may change at each instant (held over [j h, (j + 1) h)), with a penalty on its
+    /// changes, a linear model-predictive control on MacAdam's internal model.
+    ///
+    /// The internal model: the yaw rate approaches its steady state G δ, G = u / (L + K u²),
+    /// as a first-order lag of time constant τ (`yaw_lag_s`), and P (at the rear axle, where
+    /// the kinematic vehicle does not slip sideways) accelerates sideways at u r. From P's
+    /// lateral position y₀, lateral velocity ẏ₀ and the yaw rate r₀ measured at the sample, with
+    /// E(η) = τ η − τ² (1 − e^(−η/τ)) (E = 0 for τ = 0):
+    ///
+    /// y(η) = y₀ + ẏ₀ η + u r₀ E(η) + Σ_j (g(η − j h) − g(η − (j + 1) h)) δ_j,
+    /// g(t) = u G (t²/2 − E(t)) for t > 0, else 0,
+    ///
+    /// and δ minimises |y − y_path|² + λ Σ_j (δ_j − δ_(j−1))², λ = w tr(GᵀG)/n
+    /// (`smoothing` w). MacAdam's driver also waits a transport delay and steers through a
+    /// neuromuscular lag: here the sample interval and the servo are the only lags.
+    Preview {
+        /// Preview instants n.
+        points: usize,
+        /// Yaw-rate lag τ of the internal model, s.
+        yaw_lag_s: f64,
+        /// Weight w of the steering sequence's smoothness against the path error.
+        smoothing: f64,
+    },
+}
+
+/// The driver's parameters: the reference point P on the vehicle's longitudinal axis
 /// (`reference_m` ahead of the body frame's origin: e.g. −wheelbase for the tractor's drive
-/// axle), the preview point G on the path `max(u T_p, L_min)` ahead of P along x, α the angle
-/// between the vehicle's heading and PG: the path curvature κ = 2 sin α / |PG|, the road-wheel
-/// angle δ = atan(L κ) + K u² κ (L the wheelbase, K an understeer compensation, rad per m/s²)
-/// and the steering-wheel angle i_s δ (i_s the overall steering ratio), limited to ±`max_rad`
-/// and held between samples.
+/// axle), the steering law, the overall steering ratio i_s (the steering-wheel angle is i_s δ,
+/// limited to ±`max_rad` and held between samples).
 #[derive(Debug, Clone)]
-pub struct PursuitParams {
+pub struct DriverParams {
     /// The steering-wheel joint.
     pub joint: usize,
     /// The vehicle body link.
     pub body: usize,
     /// P ahead of the body frame's origin, m.
     pub reference_m: f64,
+    /// The steering law.
+    pub law: SteeringLaw,
     /// Preview time T_p, s.
     pub preview_s: f64,
     /// Shortest preview distance, m.
@@ -70,30 +108,111 @@ pub struct PursuitParams {
     pub every: u64,
 }
 
+/// What the driver observes at a sample: the body frame's world position (m) and heading ψ
+/// (rad), the forward speed u (m/s), P's lateral velocity in world y (m/s) and the yaw rate
+/// (rad/s).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Observation {
+    /// Body frame origin, world x, m.
+    pub x: f64,
+    /// Body frame origin, world y, m.
+    pub y: f64,
+    /// Heading ψ, rad.
+    pub psi: f64,
+    /// Forward speed u, m/s.
+    pub u: f64,
+    /// P's velocity along world y, m/s.
+    pub vy_ref: f64,
+    /// Yaw rate r, rad/s.
+    pub yaw_rate: f64,
+}
+
 /// The driver in the world's step loop.
-pub struct PursuitDriver {
+pub struct PathDriver {
     /// Its parameters.
-    pub params: PursuitParams,
+    pub params: DriverParams,
     /// The path.
     pub path: Box<dyn Path>,
     /// The steering-wheel angle commanded at the last sample, rad.
     pub command_rad: f64,
 }
 
-impl PursuitDriver {
-    /// The steering-wheel command for the body frame at world position (x, y) with heading ψ
-    /// (rad) and forward speed u (m/s).
-    pub fn command(&self, x: f64, y: f64, psi: f64, u: f64) -> f64 {
+/// The internal model of [`SteeringLaw::Preview`] at `eta` (s) after the sample: its free
+/// response u r₀ E(η) beyond y₀ + ẏ₀ η, and g(η), its response to a unit road-wheel angle held
+/// from the sample on; for speed `u`, yaw rate `r0`, yaw-rate gain `gain` (1/s), lag `tau` (s).
+pub fn preview_response(eta: f64, u: f64, r0: f64, gain: f64, tau: f64) -> (f64, f64) {
+    let e = if tau > 0.0 {
+        // τη − τ²(1 − e^(−η/τ)), written with exp_m1 for small η/τ
+        tau * eta + tau * tau * (-eta / tau).exp_m1()
+    } else {
+        0.0
+    };
+    (u * r0 * e, u * gain * (0.5 * eta * eta - e))
+}
+
+impl PathDriver {
+    /// The steering-wheel command for observation `o`.
+    pub fn command(&self, o: &Observation) -> f64 {
         let p = &self.params;
-        let (px, py) = (x + p.reference_m * psi.cos(), y + p.reference_m * psi.sin());
-        let ld = (u.abs() * p.preview_s).max(p.min_preview_m);
-        let gx = px + ld;
-        let gy = self.path.y(gx);
-        let (dx, dy) = (gx - px, gy - py);
-        let alpha = dy.atan2(dx) - psi;
-        let dist = (dx * dx + dy * dy).sqrt();
-        let kappa = 2.0 * alpha.sin() / dist;
-        let delta = (p.wheelbase_m * kappa).atan() + p.understeer_rad_m_s2 * u * u * kappa;
+        let (c, s) = (o.psi.cos(), o.psi.sin());
+        let (px, py) = (o.x + p.reference_m * c, o.y + p.reference_m * s);
+        let u = o.u;
+        let delta = match p.law {
+            SteeringLaw::PurePursuit => {
+                let ld = (u.abs() * p.preview_s).max(p.min_preview_m);
+                let gx = px + ld;
+                let gy = self.path.y(gx);
+                let (dx, dy) = (gx - px, gy - py);
+                let alpha = dy.atan2(dx) - o.psi;
+                let dist = (dx * dx + dy * dy).sqrt();
+                let kappa = 2.0 * alpha.sin() / dist;
+                (p.wheelbase_m * kappa).atan() + p.understeer_rad_m_s2 * u * u * kappa
+            }
+            SteeringLaw::Preview {
+                points,
+                yaw_lag_s,
+                smoothing,
+            } => {
+                let u = u.max(0.1);
+                let horizon = p.preview_s.max(p.min_preview_m / u);
+                let gain = u / (p.wheelbase_m + p.understeer_rad_m_s2 * u * u);
+                let n = points.max(1);
+                let h = horizon / n as f64;
+                // y(η_k) = f_k + Σ_j G_kj δ_j, δ_j held over [j h, (j + 1) h): the unit step's
+                // response g from each interval's start less that from its end
+                let step = |t: f64| {
+                    if t > 0.0 {
+                        preview_response(t, u, 0.0, gain, yaw_lag_s).1
+                    } else {
+                        0.0
+                    }
+                };
+                let mut gm = nalgebra::DMatrix::<f64>::zeros(n, n);
+                let mut e = nalgebra::DVector::<f64>::zeros(n);
+                for k in 0..n {
+                    let eta = h * (k + 1) as f64;
+                    let (free, _) = preview_response(eta, u, o.yaw_rate, gain, yaw_lag_s);
+                    let f = py + o.vy_ref * eta + free;
+                    e[k] = self.path.y(px + u * c * eta) - f;
+                    for j in 0..=k {
+                        gm[(k, j)] = step(eta - h * j as f64) - step(eta - h * (j + 1) as f64);
+                    }
+                }
+                let mut a = gm.transpose() * &gm;
+                let lambda = smoothing * a.trace() / n as f64;
+                for j in 1..n {
+                    a[(j, j)] += lambda;
+                    a[(j - 1, j - 1)] += lambda;
+                    a[(j, j - 1)] -= lambda;
+                    a[(j - 1, j)] -= lambda;
+                }
+                let b = gm.transpose() * e;
+                match a.cholesky() {
+                    Some(ch) => ch.solve(&b)[0],
+                    None => 0.0,
+                }
+            }
+        };
         (p.steering_ratio * delta).clamp(-p.max_rad, p.max_rad)
     }
 }
@@ -121,11 +240,12 @@ mod tests {
     /// offset line the driver holds zero; displaced to the right it steers left.
     #[test]
     fn pure_pursuit_steers_towards_the_path() {
-        let d = PursuitDriver {
-            params: PursuitParams {
+        let d = PathDriver {
+            params: DriverParams {
                 joint: 0,
                 body: 0,
                 reference_m: 0.0,
+                law: SteeringLaw::PurePursuit,
                 preview_s: 1.0,
                 min_preview_m: 5.0,
                 wheelbase_m: 4.0,
@@ -144,11 +264,124 @@ mod tests {
             }),
             command_rad: 0.0,
         };
-        assert!(d.command(0.0, 0.0, 0.0, 20.0).abs() < 1e-15);
-        let c = d.command(0.0, -1.0, 0.0, 20.0);
+        let at = |y: f64| Observation {
+            y,
+            u: 20.0,
+            ..Default::default()
+        };
+        assert!(d.command(&at(0.0)).abs() < 1e-15);
+        let c = d.command(&at(-1.0));
         // α = atan(1/20), κ = 2 sin α / √401.
         let alpha = (1.0f64 / 20.0).atan();
         let want = 20.0 * (4.0 * 2.0 * alpha.sin() / 401f64.sqrt()).atan();
         assert!((c - want).abs() < 1e-12, "{c} vs {want}");
+    }
+
+    /// The closed form of the preview model's response against a 4th-order Runge–Kutta
+    /// integration of its equations, ṙ = (G δ − r)/τ, ÿ = u r, from y = ẏ = 0 and r = r₀.
+    #[test]
+    fn the_preview_response_is_the_internal_models_motion() {
+        let (u, gain, tau, r0) = (16.0, 3.1, 0.25, -0.04);
+        for delta in [0.0, 0.02] {
+            // state (y, ẏ, r)
+            let rhs = |s: [f64; 3]| [s[1], u * s[2], (gain * delta - s[2]) / tau];
+            let mut st = [0.0, 0.0, r0];
+            let h = 1e-4;
+            for k in 1..=15000 {
+                let add = |a: [f64; 3], b: [f64; 3], c: f64| {
+                    [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]]
+                };
+                let k1 = rhs(st);
+                let k2 = rhs(add(st, k1, h / 2.0));
+                let k3 = rhs(add(st, k2, h / 2.0));
+                let k4 = rhs(add(st, k3, h));
+                for i in 0..3 {
+                    st[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+                if k % 2500 == 0 {
+                    let eta = k as f64 * h;
+                    let (f, g) = preview_response(eta, u, r0, gain, tau);
+                    let y = f + g * delta;
+                    assert!((y - st[0]).abs() < 1e-12, "η {eta}: {y} vs {}", st[0]);
+                }
+            }
+        }
+        // Without a lag the yaw rate is G δ at once: y = u G δ η²/2.
+        let (f, g) = preview_response(1.5, u, r0, gain, 0.0);
+        assert_eq!(f, 0.0);
+        assert!((g - u * gain * 1.125).abs() < 1e-12);
+    }
+
+    /// The driver steering a vehicle that is its own internal model (P at the rear axle
+    /// moving along its heading, the yaw rate lagging G δ by τ) through a double lane change:
+    /// the preview control follows the path far closer than pure pursuit with the same preview
+    /// time (1 s), which cuts the corners: largest errors 0.014 and 0.50 m, measured.
+    #[test]
+    fn the_preview_driver_follows_a_lane_change_closer_than_pure_pursuit() {
+        let (u, wheelbase, tau) = (60.0 / 3.6, 3.7, 0.1);
+        let path = LaneChange {
+            start_m: 20.0,
+            offset_m: 3.5,
+            transition_m: 30.0,
+            hold_m: 20.0,
+            double: true,
+        };
+        let run = |law: SteeringLaw, tp: f64| -> f64 {
+            let d = PathDriver {
+                params: DriverParams {
+                    joint: 0,
+                    body: 0,
+                    reference_m: 0.0,
+                    law,
+                    preview_s: tp,
+                    min_preview_m: 5.0,
+                    wheelbase_m: wheelbase,
+                    understeer_rad_m_s2: 0.0,
+                    steering_ratio: 20.0,
+                    max_rad: 20.0,
+                    servo: (1e4, 20.0),
+                    every: 10,
+                },
+                path: Box::new(path),
+                command_rad: 0.0,
+            };
+            let gain = u / wheelbase;
+            let (mut x, mut y, mut psi, mut r, mut sw) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0.0);
+            let dt = 1e-3;
+            let mut worst: f64 = 0.0;
+            for k in 0..(150.0 / u / dt) as usize {
+                if k % 10 == 0 {
+                    sw = d.command(&Observation {
+                        x,
+                        y,
+                        psi,
+                        u: u * psi.cos(),
+                        vy_ref: u * psi.sin(),
+                        yaw_rate: r,
+                    });
+                }
+                let delta = sw / 20.0;
+                r += dt * (gain * delta - r) / tau;
+                psi += dt * r;
+                x += dt * u * psi.cos();
+                y += dt * u * psi.sin();
+                worst = worst.max((y - path.y(x)).abs());
+            }
+            worst
+        };
+        let preview = run(
+            SteeringLaw::Preview {
+                points: 10,
+                yaw_lag_s: tau,
+                smoothing: 1e-3,
+            },
+            1.0,
+        );
+        let pursuit = run(SteeringLaw::PurePursuit, 1.0);
+        println!("largest lateral error: preview {preview:.4} m, pure pursuit {pursuit:.4} m");
+        assert!(
+            preview < 0.02 && pursuit > 20.0 * preview,
+            "{preview} {pursuit}"
+        );
     }
 }

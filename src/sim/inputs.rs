@@ -192,7 +192,7 @@ pub struct Setup {
     /// Brake pressures.
     pub brakes: Vec<BrakeInput>,
     /// A closed-loop path-following driver on the steering wheel.
-    pub driver: Option<super::driver::PursuitDriver>,
+    pub driver: Option<super::driver::PathDriver>,
     /// A recorded motion of the root link (then a kinematic body instead of the fixed ground).
     pub root_motion: Option<RootMotion>,
     /// Initial joint coordinates and rates.

@@ -91,7 +91,7 @@ pub struct Simulation {
     pub(super) link_torques: Vec<super::inputs::LinkTorque>,
     pub(super) servos: Vec<super::inputs::JointServo>,
     pub(super) brake_inputs: Vec<super::inputs::BrakeInput>,
-    pub(super) driver: Option<super::driver::PursuitDriver>,
+    pub(super) driver: Option<super::driver::PathDriver>,
     /// Per joint: whether a brake's motor has been set on it.
     pub(super) brake_engaged: Vec<bool>,
     pub(super) root_motion: Option<super::inputs::RootMotion>,
@@ -445,8 +445,16 @@ impl Simulation {
         let x_axis = pose.rotation * Vector3::x();
         let psi = x_axis.y.atan2(x_axis.x);
         let (_, v) = self.point_state(body, &nalgebra::Point3::origin());
-        let u = v.dot(&x_axis);
-        let c = d.command(pose.translation.x, pose.translation.y, psi, u);
+        let (_, v_ref) =
+            self.point_state(body, &nalgebra::Point3::new(d.params.reference_m, 0.0, 0.0));
+        let c = d.command(&super::driver::Observation {
+            x: pose.translation.x,
+            y: pose.translation.y,
+            psi,
+            u: v.dot(&x_axis),
+            vy_ref: v_ref.y,
+            yaw_rate: self.link_angvel(body).z,
+        });
         if let Some(d) = self.driver.as_mut() {
             d.command_rad = c;
         }
