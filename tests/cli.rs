@@ -131,7 +131,10 @@ fn scene(dir: &std::path::Path, model: &str, extra: &str) -> std::path::PathBuf 
 fn run_without_out_prints_csv_on_stdout() {
     let dir = tempfile::tempdir().unwrap();
     let model = common::repo("urdf/quarter_car.urdf");
-    let p = scene(dir.path(), model.to_str().unwrap(), "");
+    // The road prescribed (left free, its 1 kg on the 1 MN/m tyre diverges at the default step).
+    let road = "[[inputs]]\ntype = \"joint_motion\"\njoint = \"road_z\"\n\
+                signal = { type = \"sine\", amplitude = 0.01, frequency_hz = 1.5 }\n";
+    let p = scene(dir.path(), model.to_str().unwrap(), road);
     let o = truckdyn(&["run", p.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let out = text(&o.stdout);

@@ -349,6 +349,41 @@ fn bad_steering_laws_are_refused_with_their_keys() {
     Scene::load(&p).unwrap().run(&mut |_| {}).unwrap();
 }
 
+/// A body faster than any part of a road vehicle (1000 m/s) stops the run as diverged, naming
+/// the link, although its state is still finite (a world that blows up without overflowing).
+#[test]
+fn a_runaway_body_stops_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("m.urdf"),
+        r#"<robot name="m">
+  <link name="ground"/>
+  <link name="body"><inertial><mass value="10"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="free" type="floating"><parent link="ground"/><child link="body"/></joint>
+</robot>"#,
+    )
+    .unwrap();
+    let text = |v: f64| {
+        format!(
+            "model = \"m.urdf\"\n[run]\nduration_s = 0.05\n[solver]\ngravity_m_s2 = [0.0, 0.0, 0.0]\n\
+             [vehicle]\nspeed_m_s = {v}\n"
+        )
+    };
+    let p = dir.path().join("s.toml");
+    std::fs::write(&p, text(900.0)).unwrap();
+    Scene::load(&p).unwrap().run(&mut |_| {}).unwrap();
+    std::fs::write(&p, text(1100.0)).unwrap();
+    let e = Scene::load(&p)
+        .unwrap()
+        .run(&mut |_| {})
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("diverged") && e.contains("\"body\" runs away"),
+        "{e}"
+    );
+}
+
 #[test]
 fn a_recorded_csv_reads_back_bit_for_bit() {
     // The recorder writes each value's shortest round-trip digits: reading the file gives the

@@ -550,7 +550,8 @@ impl Simulation {
         }
     }
 
-    /// Fails with [`Error::Diverged`] when a body's state is not finite or runs away.
+    /// Fails with [`Error::Diverged`] when a body's state is not finite or runs away (a speed
+    /// above 1000 m/s, a rate above 10⁴ rad/s or a position 1000 km out, of a dynamic body).
     pub(super) fn check_state(&self) -> Result<()> {
         for b in &self.bodies {
             let rb = &self.rigid_bodies[b.handle];
@@ -575,7 +576,12 @@ impl Simulation {
                     what: format!("link \"{name}\" has a non-finite position or velocity"),
                 });
             }
-            if p.norm() > 1e6 || v.norm() > 1e4 || w.norm() > 1e5 {
+            // Runaway: beyond anything a road vehicle's part does (1 km/s, 10^4 rad/s, 1000 km
+            // from the origin), long before the state overflows; prescribed motion is the
+            // scene's, not a divergence.
+            if matches!(b.kind, BodyKind::Dynamic)
+                && (p.norm() > 1e6 || v.norm() > 1e3 || w.norm() > 1e4)
+            {
                 return Err(Error::Diverged {
                     t: self.t,
                     what: format!(
