@@ -10,6 +10,7 @@
 mod build;
 mod compare;
 pub mod control;
+mod driver;
 pub mod file;
 pub mod frf;
 mod linearize;
