@@ -384,9 +384,9 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     scene.spec.run.duration_s = 12.0;
     scene.spec.driver = Some(truckdyn::scene::file::DriverSection {
         law: "pure_pursuit".into(),
-        preview_points: 10,
-        yaw_lag_s: 1.0,
-        smoothing: 10.0,
+        preview_points: None,
+        yaw_lag_s: None,
+        smoothing: None,
         joint: "steering_wheel".into(),
         body: "frame".into(),
         reference_m: -3.7,
@@ -422,7 +422,7 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
 
 /// The preview driver (optimal preview control on MacAdam's internal model, a steering
 /// sequence over 1.5 s) takes the ISO 3888-1 track at 40 km/h with the IFS combination: it
-/// passes all three gates without touching a cone line (0.098 m least clearance, measured),
+/// passes all three gates without touching a cone line (0.099 m least clearance, measured),
 /// where pure pursuit on the same centre line hits two of them (−0.25 m, docs/handling.md).
 #[test]
 fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {

@@ -334,6 +334,18 @@ fn bad_steering_laws_are_refused_with_their_keys() {
             "driver.smoothing",
             "NaN",
         ),
+        (
+            "law = \"preview\"\npreview_points = 201",
+            "driver.preview_points",
+            "201",
+        ),
+        (
+            "law = \"preview\"\nundersteer_rad_m_s2 = -0.001",
+            "driver.understeer_rad_m_s2",
+            "-0.001",
+        ),
+        // a preview key without the preview law is a mistake, not ignored
+        ("yaw_lag_s = 0.5", "driver.yaw_lag_s", "pure pursuit"),
     ] {
         let p = dir.path().join("s.toml");
         std::fs::write(&p, base.replace("LAW", law)).unwrap();

@@ -484,9 +484,10 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
             );
         }
         if variant == RollVariant::Ifs {
-            // The xacro sizes the coil-over and the bar from data.xacro's wheel rate (300 kN/m)
-            // and roll rate (150 kN m/rad) through two ratios of the linkage it states
-            // (ifs_motion_ratio, arm_rate); measured on the linkage they give those rates
+            // The xacro sizes the coil-over's spring and the bar from data.xacro's wheel rate
+            // (300 kN/m) and roll rate (150 kN m/rad) through two of the three ratios of the
+            // linkage it states (ifs_motion_ratio, arm_rate; the damper's below); measured on
+            // the linkage they give those rates
             // (0.015 % and 0.004 %): a hardpoint change that leaves the ratios stale fails here.
             assert!((rp.k_spring / 300e3 - 1.0).abs() < 5e-4, "{}", rp.k_spring);
             assert!((rp.k_arb / 150e3 - 1.0).abs() < 5e-4, "{}", rp.k_arb);

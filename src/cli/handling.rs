@@ -36,8 +36,8 @@ pub enum HandlingTool {
     /// with --out: brake_<scene>.csv (the record) and braking.json.
     Brake(BrakeArgs),
     /// Closed-loop lane change (ISO 14791 for articulated vehicles): each scene's [driver]
-    /// (pure pursuit or preview control on its path) steers while the speed controller holds the speed (scenes in
-    /// parallel). Prints the largest path error of the tractor's front axle and of the
+    /// (pure pursuit or preview control on its path) steers while the speed controller holds
+    /// the speed (scenes in parallel). Prints the largest path error of the tractor's front axle and of the
     /// semitrailer's rearmost axle (m), the peak lateral accelerations at the tractor's and
     /// semitrailer's centres of mass (m/s²) and the rearward amplification, the peak yaw rate
     /// (deg/s), the largest articulation (deg), steering-wheel angle (deg) and torque (N m),

@@ -1,5 +1,5 @@
-//! Closed-loop lane changes: the scene's `[driver]` (pure pursuit) follows its path while the
-//! speed controller holds the speed; the figures of ISO 14791's lane-change tests for
+//! Closed-loop lane changes: the scene's `[driver]` (pure pursuit or preview control) follows
+//! its path while the speed controller holds the speed; the figures of ISO 14791's lane-change tests for
 //! articulated vehicles.
 //!
 //! Figures: the largest lateral path error of the tractor's front axle centre (the body frame's

@@ -54,8 +54,6 @@ pub struct ProfileSurface {
     y_right: f64,
     /// 1/dx for uniformly sampled profiles (direct indexing), else 0.
     inv_dx: f64,
-    /// 1/(`y_left` − `y_right`): the left track's weight per metre across.
-    inv_width: f64,
 }
 
 impl ProfileSurface {
@@ -68,7 +66,6 @@ impl ProfileSurface {
             y_left,
             y_right,
             inv_dx,
-            inv_width: 1.0 / (y_left - y_right),
         }
     }
 
@@ -141,7 +138,7 @@ impl ProfileSurface {
             return zl;
         }
         let zr = at(&tracks[1]);
-        let u = (y - self.y_right) * self.inv_width;
+        let u = (y - self.y_right) / (self.y_left - self.y_right);
         if u <= 0.0 {
             zr
         } else if u >= 1.0 {
@@ -225,7 +222,7 @@ impl Surface for ProfileSurface {
                 None => a,
                 Some(zr) => {
                     let b = zr[i] + f * (zr[i + 1] - zr[i]);
-                    let u = (yw - self.y_right) * self.inv_width;
+                    let u = (yw - self.y_right) / (self.y_left - self.y_right);
                     if u <= 0.0 {
                         b
                     } else if u >= 1.0 {
@@ -249,7 +246,7 @@ impl Surface for ProfileSurface {
         }
         let (zr, sr) = self.track(1, i, f, inside);
         let w = self.y_left - self.y_right;
-        let u = (y - self.y_right) * self.inv_width;
+        let u = (y - self.y_right) / w;
         if u <= 0.0 {
             (zr, sr, 0.0)
         } else if u >= 1.0 {

@@ -131,31 +131,57 @@ impl Scene {
             ));
         }
         use crate::sim::driver::SteeringLaw;
+        let preview_keys = [
+            ("preview_points", d.preview_points.is_some()),
+            ("yaw_lag_s", d.yaw_lag_s.is_some()),
+            ("smoothing", d.smoothing.is_some()),
+        ];
         let law = match d.law.as_str() {
-            "pure_pursuit" => SteeringLaw::PurePursuit,
+            "pure_pursuit" => {
+                if let Some((k, _)) = preview_keys.iter().find(|(_, set)| *set) {
+                    return Err(self.err(
+                        format!("driver.{k}"),
+                        "belongs to law = \"preview\" (this [driver] is pure pursuit)",
+                    ));
+                }
+                SteeringLaw::PurePursuit
+            }
             "preview" => {
-                if !(1..=1000).contains(&d.preview_points) {
+                let points = d.preview_points.unwrap_or(10);
+                let yaw_lag_s = d.yaw_lag_s.unwrap_or(1.0);
+                let smoothing = d.smoothing.unwrap_or(10.0);
+                if !(1..=200).contains(&points) {
                     return Err(self.err(
                         "driver.preview_points",
-                        format!("{} must be 1 to 1000", d.preview_points),
+                        format!("{points} must be 1 to 200"),
                     ));
                 }
-                if !(d.yaw_lag_s >= 0.0 && d.yaw_lag_s.is_finite()) {
+                if !(yaw_lag_s >= 0.0 && yaw_lag_s.is_finite()) {
                     return Err(self.err(
                         "driver.yaw_lag_s",
-                        format!("{} must be finite and not negative", d.yaw_lag_s),
+                        format!("{yaw_lag_s} must be finite and not negative"),
                     ));
                 }
-                if !(d.smoothing >= 0.0 && d.smoothing.is_finite()) {
+                if !(smoothing >= 0.0 && smoothing.is_finite()) {
                     return Err(self.err(
                         "driver.smoothing",
-                        format!("{} must be finite and not negative", d.smoothing),
+                        format!("{smoothing} must be finite and not negative"),
+                    ));
+                }
+                if d.understeer_rad_m_s2 < 0.0 {
+                    return Err(self.err(
+                        "driver.understeer_rad_m_s2",
+                        format!(
+                            "{}: the preview model's yaw-rate gain u / (L + K u²) needs K ≥ 0 \
+                             (with K < 0 it is infinite at the critical speed)",
+                            d.understeer_rad_m_s2
+                        ),
                     ));
                 }
                 SteeringLaw::Preview {
-                    points: d.preview_points,
-                    yaw_lag_s: d.yaw_lag_s,
-                    smoothing: d.smoothing,
+                    points,
+                    yaw_lag_s,
+                    smoothing,
                 }
             }
             o => {

@@ -61,16 +61,13 @@ pub struct DriverSection {
     /// The steering law: `pure_pursuit` (default) or `preview` (MacAdam).
     #[serde(default = "default_law")]
     pub law: String,
-    /// `preview`: instants over the preview window (default 10).
-    #[serde(default = "default_preview_points")]
-    pub preview_points: usize,
-    /// `preview`: the internal model's yaw-rate lag, s (default 1.0, what the
+    /// `preview` only: instants over the preview window (default 10, at most 200).
+    pub preview_points: Option<usize>,
+    /// `preview` only: the internal model's yaw-rate lag, s (default 1.0, what the
     /// tractor-semitrailer needs: docs/handling.md).
-    #[serde(default = "default_yaw_lag")]
-    pub yaw_lag_s: f64,
-    /// `preview`: weight of the steering sequence's smoothness (default 10).
-    #[serde(default = "default_smoothing")]
-    pub smoothing: f64,
+    pub yaw_lag_s: Option<f64>,
+    /// `preview` only: weight of the steering sequence's changes (default 10).
+    pub smoothing: Option<f64>,
     /// The steering-wheel joint (default `steering_wheel`).
     #[serde(default = "default_steering_joint")]
     pub joint: String,
@@ -145,15 +142,6 @@ pub enum PathSection {
 
 fn default_law() -> String {
     "pure_pursuit".into()
-}
-fn default_preview_points() -> usize {
-    10
-}
-fn default_yaw_lag() -> f64 {
-    1.0
-}
-fn default_smoothing() -> f64 {
-    10.0
 }
 
 fn default_side() -> String {

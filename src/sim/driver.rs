@@ -60,12 +60,14 @@ pub enum SteeringLaw {
     /// lateral position y₀, lateral velocity ẏ₀ and the yaw rate r₀ measured at the sample, with
     /// E(η) = τ η − τ² (1 − e^(−η/τ)) (E = 0 for τ = 0):
     ///
-    /// y(η) = y₀ + ẏ₀ η + u r₀ E(η) + Σ_j (g(η − j h) − g(η − (j + 1) h)) δ_j,
+    /// y(η) = y₀ + ẏ₀ η + u r₀ E(η) + Σ_j M_j(η) δ_j,  M_j(η) = g(η − j h) − g(η − (j + 1) h),
     /// g(t) = u G (t²/2 − E(t)) for t > 0, else 0,
     ///
-    /// and δ minimises |y − y_path|² + λ Σ_j (δ_j − δ_(j−1))², λ = w tr(GᵀG)/n
-    /// (`smoothing` w). MacAdam's driver also waits a transport delay and steers through a
-    /// neuromuscular lag: here the sample interval and the servo are the only lags.
+    /// and δ minimises Σ_k (y(η_k) − y_path,k)² + λ Σ_(j=0..n−1) (δ_j − δ_(j−1))², δ_(−1) the
+    /// angle steered now, λ = w tr(MᵀM)/n (`smoothing` w). At standstill or reversing the model
+    /// previews as at u = 0.1 m/s forwards. MacAdam's driver also waits a transport delay and
+    /// steers through a neuromuscular lag: here the sample interval and the servo are the only
+    /// lags.
     Preview {
         /// Preview instants n.
         points: usize,
@@ -139,8 +141,12 @@ pub struct PathDriver {
 
 /// The internal model of [`SteeringLaw::Preview`] at `eta` (s) after the sample: its free
 /// response u r₀ E(η) beyond y₀ + ẏ₀ η, and g(η), its response to a unit road-wheel angle held
-/// from the sample on; for speed `u`, yaw rate `r0`, yaw-rate gain `gain` (1/s), lag `tau` (s).
+/// from the sample on (both 0 for η ≤ 0); for speed `u`, yaw rate `r0`, yaw-rate gain `gain`
+/// (1/s), lag `tau` (s).
 pub fn preview_response(eta: f64, u: f64, r0: f64, gain: f64, tau: f64) -> (f64, f64) {
+    if eta <= 0.0 {
+        return (0.0, 0.0);
+    }
     let e = if tau > 0.0 {
         // τη − τ²(1 − e^(−η/τ)), written with exp_m1 for small η/τ
         tau * eta + tau * tau * (-eta / tau).exp_m1()
@@ -151,6 +157,41 @@ pub fn preview_response(eta: f64, u: f64, r0: f64, gain: f64, tau: f64) -> (f64,
 }
 
 impl PathDriver {
+    /// The preview problem of [`SteeringLaw::Preview`] at observation `o`: the matrix M and
+    /// the vector e with the internal model's y(η_k) = y_path(η_k) − e_k + (M δ)_k, k = 1..n
+    /// (row k − 1), δ_j held over [j h, (j + 1) h).
+    pub fn preview_problem(
+        &self,
+        o: &Observation,
+        points: usize,
+        yaw_lag_s: f64,
+    ) -> (nalgebra::DMatrix<f64>, nalgebra::DVector<f64>) {
+        let p = &self.params;
+        let (c, s) = (o.psi.cos(), o.psi.sin());
+        let (px, py) = (o.x + p.reference_m * c, o.y + p.reference_m * s);
+        // (the model needs forward motion: at standstill or reversing it previews as at
+        // 0.1 m/s forwards)
+        let u = o.u.max(0.1);
+        let horizon = p.preview_s.max(p.min_preview_m / u);
+        let gain = u / (p.wheelbase_m + p.understeer_rad_m_s2 * u * u);
+        let n = points.max(1);
+        let h = horizon / n as f64;
+        let mut m = nalgebra::DMatrix::<f64>::zeros(n, n);
+        let mut e = nalgebra::DVector::<f64>::zeros(n);
+        for k in 0..n {
+            let eta = h * (k + 1) as f64;
+            let (free, _) = preview_response(eta, u, o.yaw_rate, gain, yaw_lag_s);
+            let f = py + o.vy_ref * eta + free;
+            e[k] = self.path.y(px + u * c * eta) - f;
+            // the unit step's response from each interval's start less that from its end
+            let step = |t: f64| preview_response(t, u, 0.0, gain, yaw_lag_s).1;
+            for j in 0..=k {
+                m[(k, j)] = step(eta - h * j as f64) - step(eta - h * (j + 1) as f64);
+            }
+        }
+        (m, e)
+    }
+
     /// The steering-wheel command for observation `o`.
     pub fn command(&self, o: &Observation) -> f64 {
         let p = &self.params;
@@ -173,43 +214,25 @@ impl PathDriver {
                 yaw_lag_s,
                 smoothing,
             } => {
-                let u = u.max(0.1);
-                let horizon = p.preview_s.max(p.min_preview_m / u);
-                let gain = u / (p.wheelbase_m + p.understeer_rad_m_s2 * u * u);
-                let n = points.max(1);
-                let h = horizon / n as f64;
-                // y(η_k) = f_k + Σ_j G_kj δ_j, δ_j held over [j h, (j + 1) h): the unit step's
-                // response g from each interval's start less that from its end
-                let step = |t: f64| {
-                    if t > 0.0 {
-                        preview_response(t, u, 0.0, gain, yaw_lag_s).1
-                    } else {
-                        0.0
-                    }
-                };
-                let mut gm = nalgebra::DMatrix::<f64>::zeros(n, n);
-                let mut e = nalgebra::DVector::<f64>::zeros(n);
-                for k in 0..n {
-                    let eta = h * (k + 1) as f64;
-                    let (free, _) = preview_response(eta, u, o.yaw_rate, gain, yaw_lag_s);
-                    let f = py + o.vy_ref * eta + free;
-                    e[k] = self.path.y(px + u * c * eta) - f;
-                    for j in 0..=k {
-                        gm[(k, j)] = step(eta - h * j as f64) - step(eta - h * (j + 1) as f64);
-                    }
-                }
+                let previous = self.command_rad / p.steering_ratio;
+                let (gm, e) = self.preview_problem(o, points, yaw_lag_s);
+                let n = gm.ncols();
                 let mut a = gm.transpose() * &gm;
+                let mut b = gm.transpose() * e;
+                // λ Σ (δ_j − δ_(j−1))² from j = 0, δ_(−1) the angle now steered
                 let lambda = smoothing * a.trace() / n as f64;
+                a[(0, 0)] += lambda;
+                b[0] += lambda * previous;
                 for j in 1..n {
                     a[(j, j)] += lambda;
                     a[(j - 1, j - 1)] += lambda;
                     a[(j, j - 1)] -= lambda;
                     a[(j - 1, j)] -= lambda;
                 }
-                let b = gm.transpose() * e;
                 match a.cholesky() {
                     Some(ch) => ch.solve(&b)[0],
-                    None => 0.0,
+                    // (only with a non-finite observation): hold the wheel
+                    None => previous,
                 }
             }
         };
@@ -312,6 +335,82 @@ mod tests {
         assert!((g - u * gain * 1.125).abs() < 1e-12);
     }
 
+    /// The preview problem's matrix against the internal model integrated by RK4 under a
+    /// steering sequence that changes at every instant: y(η_k) = y_path − e_k + (M δ)_k at each
+    /// of the n instants, from a moving, yawing start.
+    #[test]
+    fn the_preview_matrix_predicts_the_models_motion_under_a_steering_sequence() {
+        let (u, wheelbase, tau, n, tp) = (15.0, 3.7, 0.4, 8usize, 1.2);
+        let d = PathDriver {
+            params: DriverParams {
+                joint: 0,
+                body: 0,
+                reference_m: -2.0,
+                law: SteeringLaw::Preview {
+                    points: n,
+                    yaw_lag_s: tau,
+                    smoothing: 0.0,
+                },
+                preview_s: tp,
+                min_preview_m: 1.0,
+                wheelbase_m: wheelbase,
+                understeer_rad_m_s2: 0.002,
+                steering_ratio: 20.0,
+                max_rad: 20.0,
+                servo: (1e4, 20.0),
+                every: 10,
+            },
+            // a path of known height along x (the matrix does not depend on it)
+            path: Box::new(LaneChange {
+                start_m: 0.0,
+                offset_m: 2.0,
+                transition_m: 30.0,
+                hold_m: 0.0,
+                double: false,
+            }),
+            command_rad: 0.0,
+        };
+        let o = Observation {
+            x: 5.0,
+            y: 0.3,
+            psi: 0.0,
+            u,
+            vy_ref: 0.4,
+            yaw_rate: 0.05,
+        };
+        let (m, e) = d.preview_problem(&o, n, tau);
+        let delta: Vec<f64> = (0..n).map(|j| 0.01 * ((j as f64) * 1.7).sin()).collect();
+        let gain = u / (wheelbase + 0.002 * u * u);
+        let h = tp / n as f64;
+        // state (y, ẏ, r) of P = (x − 2, y) along x, heading 0
+        let mut st = [0.3, 0.4, 0.05];
+        let steps = 4000;
+        let dt = h / steps as f64;
+        for (k, dk) in delta.iter().enumerate() {
+            let rhs = |s: [f64; 3]| [s[1], u * s[2], (gain * dk - s[2]) / tau];
+            for _ in 0..steps {
+                let add = |a: [f64; 3], b: [f64; 3], c: f64| {
+                    [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]]
+                };
+                let k1 = rhs(st);
+                let k2 = rhs(add(st, k1, dt / 2.0));
+                let k3 = rhs(add(st, k2, dt / 2.0));
+                let k4 = rhs(add(st, k3, dt));
+                for i in 0..3 {
+                    st[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+                }
+            }
+            let eta = h * (k + 1) as f64;
+            let path = d.path.y(5.0 - 2.0 + u * eta);
+            let predicted = path - e[k] + (0..n).map(|j| m[(k, j)] * delta[j]).sum::<f64>();
+            assert!(
+                (predicted - st[0]).abs() < 1e-11,
+                "η {eta}: {predicted} vs {}",
+                st[0]
+            );
+        }
+    }
+
     /// The driver steering a vehicle that is its own internal model (P at the rear axle
     /// moving along its heading, the yaw rate lagging G δ by τ) through a double lane change:
     /// the preview control follows the path far closer than pure pursuit with the same preview
@@ -355,7 +454,7 @@ mod tests {
                         x,
                         y,
                         psi,
-                        u: u * psi.cos(),
+                        u,
                         vy_ref: u * psi.sin(),
                         yaw_rate: r,
                     });
