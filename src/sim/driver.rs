@@ -244,6 +244,44 @@ impl PathDriver {
 mod tests {
     use super::*;
 
+    /// A driver on `path` with steering ratio 20, the other parameters as given.
+    fn driver(
+        law: SteeringLaw,
+        (preview_s, min_preview_m): (f64, f64),
+        (wheelbase_m, understeer_rad_m_s2): (f64, f64),
+        path: LaneChange,
+    ) -> PathDriver {
+        PathDriver {
+            params: DriverParams {
+                joint: 0,
+                body: 0,
+                reference_m: 0.0,
+                law,
+                preview_s,
+                min_preview_m,
+                wheelbase_m,
+                understeer_rad_m_s2,
+                steering_ratio: 20.0,
+                max_rad: 20.0,
+                servo: (1e4, 20.0),
+                every: 10,
+            },
+            path: Box::new(path),
+            command_rad: 0.0,
+        }
+    }
+
+    /// One classical Runge–Kutta step of ẋ = f(x) over `h`.
+    fn rk4(x: [f64; 3], h: f64, f: impl Fn([f64; 3]) -> [f64; 3]) -> [f64; 3] {
+        let add =
+            |a: [f64; 3], b: [f64; 3], c: f64| [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]];
+        let k1 = f(x);
+        let k2 = f(add(x, k1, h / 2.0));
+        let k3 = f(add(x, k2, h / 2.0));
+        let k4 = f(add(x, k3, h));
+        [0, 1, 2].map(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    }
+
     #[test]
     fn the_lane_change_goes_out_and_back() {
         let lc = LaneChange {
@@ -263,30 +301,14 @@ mod tests {
     /// offset line the driver holds zero; displaced to the right it steers left.
     #[test]
     fn pure_pursuit_steers_towards_the_path() {
-        let d = PathDriver {
-            params: DriverParams {
-                joint: 0,
-                body: 0,
-                reference_m: 0.0,
-                law: SteeringLaw::PurePursuit,
-                preview_s: 1.0,
-                min_preview_m: 5.0,
-                wheelbase_m: 4.0,
-                understeer_rad_m_s2: 0.0,
-                steering_ratio: 20.0,
-                max_rad: 10.0,
-                servo: (1e4, 20.0),
-                every: 10,
-            },
-            path: Box::new(LaneChange {
-                start_m: 1e9,
-                offset_m: 0.0,
-                transition_m: 1.0,
-                hold_m: 0.0,
-                double: false,
-            }),
-            command_rad: 0.0,
+        let straight = LaneChange {
+            start_m: 1e9,
+            offset_m: 0.0,
+            transition_m: 1.0,
+            hold_m: 0.0,
+            double: false,
         };
+        let d = driver(SteeringLaw::PurePursuit, (1.0, 5.0), (4.0, 0.0), straight);
         let at = |y: f64| Observation {
             y,
             u: 20.0,
@@ -311,16 +333,7 @@ mod tests {
             let mut st = [0.0, 0.0, r0];
             let h = 1e-4;
             for k in 1..=15000 {
-                let add = |a: [f64; 3], b: [f64; 3], c: f64| {
-                    [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]]
-                };
-                let k1 = rhs(st);
-                let k2 = rhs(add(st, k1, h / 2.0));
-                let k3 = rhs(add(st, k2, h / 2.0));
-                let k4 = rhs(add(st, k3, h));
-                for i in 0..3 {
-                    st[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-                }
+                st = rk4(st, h, rhs);
                 if k % 2500 == 0 {
                     let eta = k as f64 * h;
                     let (f, g) = preview_response(eta, u, r0, gain, tau);
@@ -341,35 +354,21 @@ mod tests {
     #[test]
     fn the_preview_matrix_predicts_the_models_motion_under_a_steering_sequence() {
         let (u, wheelbase, tau, n, tp) = (15.0, 3.7, 0.4, 8usize, 1.2);
-        let d = PathDriver {
-            params: DriverParams {
-                joint: 0,
-                body: 0,
-                reference_m: -2.0,
-                law: SteeringLaw::Preview {
-                    points: n,
-                    yaw_lag_s: tau,
-                    smoothing: 0.0,
-                },
-                preview_s: tp,
-                min_preview_m: 1.0,
-                wheelbase_m: wheelbase,
-                understeer_rad_m_s2: 0.002,
-                steering_ratio: 20.0,
-                max_rad: 20.0,
-                servo: (1e4, 20.0),
-                every: 10,
-            },
-            // a path of known height along x (the matrix does not depend on it)
-            path: Box::new(LaneChange {
-                start_m: 0.0,
-                offset_m: 2.0,
-                transition_m: 30.0,
-                hold_m: 0.0,
-                double: false,
-            }),
-            command_rad: 0.0,
+        // a path of known height along x (the matrix does not depend on it)
+        let path = LaneChange {
+            start_m: 0.0,
+            offset_m: 2.0,
+            transition_m: 30.0,
+            hold_m: 0.0,
+            double: false,
         };
+        let law = SteeringLaw::Preview {
+            points: n,
+            yaw_lag_s: tau,
+            smoothing: 0.0,
+        };
+        let mut d = driver(law, (tp, 1.0), (wheelbase, 0.002), path);
+        d.params.reference_m = -2.0;
         let o = Observation {
             x: 5.0,
             y: 0.3,
@@ -389,16 +388,7 @@ mod tests {
         for (k, dk) in delta.iter().enumerate() {
             let rhs = |s: [f64; 3]| [s[1], u * s[2], (gain * dk - s[2]) / tau];
             for _ in 0..steps {
-                let add = |a: [f64; 3], b: [f64; 3], c: f64| {
-                    [a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]]
-                };
-                let k1 = rhs(st);
-                let k2 = rhs(add(st, k1, dt / 2.0));
-                let k3 = rhs(add(st, k2, dt / 2.0));
-                let k4 = rhs(add(st, k3, dt));
-                for i in 0..3 {
-                    st[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-                }
+                st = rk4(st, dt, rhs);
             }
             let eta = h * (k + 1) as f64;
             let path = d.path.y(5.0 - 2.0 + u * eta);
@@ -426,24 +416,7 @@ mod tests {
             double: true,
         };
         let run = |law: SteeringLaw, tp: f64| -> f64 {
-            let d = PathDriver {
-                params: DriverParams {
-                    joint: 0,
-                    body: 0,
-                    reference_m: 0.0,
-                    law,
-                    preview_s: tp,
-                    min_preview_m: 5.0,
-                    wheelbase_m: wheelbase,
-                    understeer_rad_m_s2: 0.0,
-                    steering_ratio: 20.0,
-                    max_rad: 20.0,
-                    servo: (1e4, 20.0),
-                    every: 10,
-                },
-                path: Box::new(path),
-                command_rad: 0.0,
-            };
+            let d = driver(law, (tp, 5.0), (wheelbase, 0.0), path);
             let gain = u / wheelbase;
             let (mut x, mut y, mut psi, mut r, mut sw) = (0.0f64, 0.0f64, 0.0f64, 0.0, 0.0);
             let dt = 1e-3;
