@@ -170,16 +170,10 @@ impl Surface for ProfileSurface {
     ) {
         let x = &self.profile.x;
         let n = x.len();
-        if self.profile.tracks.is_empty() || n < 3 {
-            for (k, z) in out.iter_mut().enumerate() {
-                let s = (k as f64 - centre as f64) * step;
-                *z = self.height(px + s * hx, py + s * hy);
-            }
-            return;
-        }
         let tracks = &self.profile.tracks;
-        if tracks.len() > 2 || tracks.iter().any(|t| t.len() != n) {
-            // (not built by the profile readers; the general path)
+        // Short or odd profiles (more than two tracks or tracks of another length are not
+        // built by the profile readers) take the general path.
+        if tracks.is_empty() || n < 3 || tracks.len() > 2 || tracks.iter().any(|t| t.len() != n) {
             for (k, z) in out.iter_mut().enumerate() {
                 let s = (k as f64 - centre as f64) * step;
                 *z = self.height(px + s * hx, py + s * hy);

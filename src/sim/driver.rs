@@ -157,6 +157,13 @@ pub fn preview_response(eta: f64, u: f64, r0: f64, gain: f64, tau: f64) -> (f64,
 }
 
 impl PathDriver {
+    /// The reference point P in the road plane: `reference_m` ahead of the body frame's
+    /// origin along its heading.
+    fn reference_point(&self, o: &Observation) -> (f64, f64) {
+        let r = self.params.reference_m;
+        (o.x + r * o.psi.cos(), o.y + r * o.psi.sin())
+    }
+
     /// The preview problem of [`SteeringLaw::Preview`] at observation `o`: the matrix M and
     /// the vector e with the internal model's y(η_k) = y_path(η_k) − e_k + (M δ)_k, k = 1..n
     /// (row k − 1), δ_j held over [j h, (j + 1) h).
@@ -167,8 +174,8 @@ impl PathDriver {
         yaw_lag_s: f64,
     ) -> (nalgebra::DMatrix<f64>, nalgebra::DVector<f64>) {
         let p = &self.params;
-        let (c, s) = (o.psi.cos(), o.psi.sin());
-        let (px, py) = (o.x + p.reference_m * c, o.y + p.reference_m * s);
+        let (px, py) = self.reference_point(o);
+        let c = o.psi.cos();
         // (the model needs forward motion: at standstill or reversing it previews as at
         // 0.1 m/s forwards)
         let u = o.u.max(0.1);
@@ -195,11 +202,10 @@ impl PathDriver {
     /// The steering-wheel command for observation `o`.
     pub fn command(&self, o: &Observation) -> f64 {
         let p = &self.params;
-        let (c, s) = (o.psi.cos(), o.psi.sin());
-        let (px, py) = (o.x + p.reference_m * c, o.y + p.reference_m * s);
         let u = o.u;
         let delta = match p.law {
             SteeringLaw::PurePursuit => {
+                let (px, py) = self.reference_point(o);
                 let ld = (u.abs() * p.preview_s).max(p.min_preview_m);
                 let gx = px + ld;
                 let gy = self.path.y(gx);
