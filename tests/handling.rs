@@ -442,7 +442,7 @@ fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
     println!("{f:?}");
     assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
     assert!(
-        f.min_gate_clearance_m > 0.05,
+        f.min_gate_clearance_m > 0.09,
         "least clearance {}",
         f.min_gate_clearance_m
     );

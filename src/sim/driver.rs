@@ -410,7 +410,8 @@ mod tests {
     /// The driver steering a vehicle that is its own internal model (P at the rear axle
     /// moving along its heading, the yaw rate lagging G δ by τ) through a double lane change:
     /// the preview control follows the path far closer than pure pursuit with the same preview
-    /// time (1 s), which cuts the corners: largest errors 0.014 and 0.50 m, measured.
+    /// time (1 s), which cuts the corners: largest errors 0.014 and 0.50 m, measured (0.016 and
+    /// 30 times asserted).
     #[test]
     fn the_preview_driver_follows_a_lane_change_closer_than_pure_pursuit() {
         let (u, wheelbase, tau) = (60.0 / 3.6, 3.7, 0.1);
@@ -458,7 +459,7 @@ mod tests {
         let pursuit = run(SteeringLaw::PurePursuit, 1.0);
         println!("largest lateral error: preview {preview:.4} m, pure pursuit {pursuit:.4} m");
         assert!(
-            preview < 0.02 && pursuit > 20.0 * preview,
+            preview < 0.016 && pursuit > 30.0 * preview,
             "{preview} {pursuit}"
         );
     }
