@@ -420,17 +420,18 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     assert!(yaw.to_degrees().abs() < 0.1, "{yaw}");
 }
 
-/// The preview driver (optimal preview control on MacAdam's internal model, a steering
-/// sequence over 1.5 s) takes the ISO 3888-1 track at 40 km/h with the IFS combination: it
-/// passes all three gates without touching a cone line (0.099 m least clearance, measured),
-/// where pure pursuit on the same centre line hits two of them (−0.25 m, docs/handling.md).
-#[test]
-fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
-    let mut scene = Scene::load(&common::repo("scenes/iso3888_1_preview_ifs.toml")).unwrap();
-    scene.spec.run.duration_s = 24.0;
+/// Runs an ISO 3888-1 preview-driver scene at `kmh` long enough to pass the track and returns
+/// its lane-change figures.
+fn preview_on_iso_3888_1(
+    scene: &str,
+    kmh: f64,
+) -> truckdyn::handling::lane_change::LaneChangeFigures {
+    let mut scene = Scene::load(&common::repo(scene)).unwrap();
+    // 240 m: the track ends at 185 m, and the semitrailer's rear must pass it
+    scene.spec.run.duration_s = 240.0 / (kmh / 3.6);
     let v = scene.spec.vehicle.as_mut().unwrap();
-    v.speed_m_s = Some(40.0 / 3.6);
-    v.speed_control.as_mut().unwrap().target_m_s = Some(40.0 / 3.6);
+    v.speed_m_s = Some(kmh / 3.6);
+    v.speed_control.as_mut().unwrap().target_m_s = Some(kmh / 3.6);
     let parts = VehicleParts::tractor().resolve(&scene).unwrap();
     let (_, f) = truckdyn::handling::lane_change::lane_change(
         &scene,
@@ -440,11 +441,65 @@ fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
     )
     .unwrap();
     println!("{f:?}");
+    f
+}
+
+/// The preview driver (optimal preview control on MacAdam's internal model, a steering
+/// sequence over 1.5 s) takes the ISO 3888-1 track at 40 km/h with the IFS combination: it
+/// passes all three gates without touching a cone line (0.072 m least clearance, measured),
+/// where pure pursuit on the same centre line hits two of them (−0.25 m, docs/handling.md).
+#[test]
+fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
+    let f = preview_on_iso_3888_1("scenes/iso3888_1_preview_ifs.toml", 40.0);
     assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
     assert!(
-        f.min_gate_clearance_m > 0.09,
+        f.min_gate_clearance_m > 0.065,
         "least clearance {}",
         f.min_gate_clearance_m
+    );
+}
+
+/// The same with the rigid front axle, whose steering linkage (steering box, pitman arm, drag
+/// link) lags the steering wheel more than the IFS's rack: all three gates, 0.078 m least
+/// clearance measured. With the internal model's yaw lag at 1 s this world blew up: the
+/// driver's gain on the measured yaw rate (about 3 τ / (G η) road-wheel rad per rad/s, G the
+/// yaw-rate gain) closed a 4 Hz loop through the linkage (docs/handling.md).
+#[test]
+fn the_preview_driver_takes_iso_3888_1_at_40_kmh_with_the_rigid_axle() {
+    let f = preview_on_iso_3888_1("scenes/iso3888_1_preview_rigid.toml", 40.0);
+    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
+    assert!(
+        f.min_gate_clearance_m > 0.07,
+        "least clearance {}",
+        f.min_gate_clearance_m
+    );
+}
+
+/// The preview driver's yaw-rate gain grows as 1/G ~ 1/u: 20 km/h is the rigid axle's hardest
+/// case. There the driver must still steer smoothly: the tractor's peak lateral acceleration
+/// stays below the track centre line's own largest, u² d/2 (π/l)² for the half-cosine shift d
+/// over l of each transition (0.82 m/s²; the driver cuts the corners: 0.62 measured), where the
+/// 4 Hz steering oscillation of a yaw lag of 0.45 s (1 s: the run diverges) reached 8–10 m/s².
+#[test]
+fn the_preview_driver_steers_the_rigid_axle_smoothly_at_20_kmh() {
+    use truckdyn::sim::cone_track::{ConeTrack, Iso3888};
+    let f = preview_on_iso_3888_1("scenes/iso3888_1_preview_rigid.toml", 20.0);
+    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
+    let track = ConeTrack::iso3888(Iso3888::DoubleLaneChange, 60.0, 2.55, true).unwrap();
+    let centre_ay = track
+        .gates
+        .windows(2)
+        .map(|g| {
+            let d = (g[1].centre_m() - g[0].centre_m()).abs();
+            let l = g[1].x_start_m - g[0].x_end_m;
+            f.speed_m_s.powi(2) * 0.5 * d * (std::f64::consts::PI / l).powi(2)
+        })
+        .fold(0.0, f64::max);
+    println!("centre line's peak lateral acceleration {centre_ay:.4} m/s^2");
+    assert!(
+        f.tractor_peak_ay_m_s2 < centre_ay,
+        "peak lateral acceleration {} m/s^2 against the centre line's {centre_ay}",
+        f.tractor_peak_ay_m_s2
     );
 }
 
@@ -547,7 +602,7 @@ fn every_shipped_scene_loads() {
             n += 1;
         }
     }
-    assert!(n >= 38, "{n} scenes");
+    assert!(n >= 42, "{n} scenes");
     let s = Scene::load(&dir.join("iso3888_1_ifs.toml")).unwrap();
     let Some(truckdyn::scene::file::PathSection::Iso3888 { part, .. }) =
         s.spec.driver.as_ref().map(|d| &d.path)

@@ -148,8 +148,8 @@ impl Scene {
             }
             "preview" => {
                 let points = d.preview_points.unwrap_or(10);
-                let yaw_lag_s = d.yaw_lag_s.unwrap_or(1.0);
-                let smoothing = d.smoothing.unwrap_or(10.0);
+                let yaw_lag_s = d.yaw_lag_s.unwrap_or(0.35);
+                let smoothing = d.smoothing.unwrap_or(20.0);
                 if !(1..=200).contains(&points) {
                     return Err(self.err(
                         "driver.preview_points",

@@ -63,10 +63,11 @@ pub struct DriverSection {
     pub law: String,
     /// `preview` only: instants over the preview window (default 10, at most 200).
     pub preview_points: Option<usize>,
-    /// `preview` only: the internal model's yaw-rate lag, s (default 1.0, what the
-    /// tractor-semitrailer needs: docs/handling.md).
+    /// `preview` only: the internal model's yaw-rate lag, s (default 0.35: longer lags make a
+    /// stiffer feedback of the measured yaw rate, which with the rigid axle's steering
+    /// linkage oscillates at 4 Hz; docs/handling.md).
     pub yaw_lag_s: Option<f64>,
-    /// `preview` only: weight of the steering sequence's changes (default 10).
+    /// `preview` only: weight of the steering sequence's changes (default 20).
     pub smoothing: Option<f64>,
     /// The steering-wheel joint (default `steering_wheel`).
     #[serde(default = "default_steering_joint")]
