@@ -164,6 +164,7 @@ impl Scene {
             stabilization_iterations: s.stabilization_iterations,
             warmstart_joints: s.warmstart_joints,
             impulse_joints: s.impulse_joints.clone(),
+            wheels: s.wheels,
             ..SolverSettings::default()
         };
         for (i, n) in s.impulse_joints.iter().enumerate() {

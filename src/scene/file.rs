@@ -349,6 +349,10 @@ pub struct SolverSection {
     /// Tree joints that are impulse joints even with `joints = "multibody"`.
     #[serde(default)]
     pub impulse_joints: Vec<String>,
+    /// `bodies` (default) or `folded`: tyred wheels merged into their carriers, their spin
+    /// integrated beside Rapier (src/sim/wheel_spin.rs).
+    #[serde(default)]
+    pub wheels: crate::sim::WheelMode,
     /// Gravity vector, m/s².
     #[serde(default = "default_gravity")]
     pub gravity_m_s2: [f64; 3],
@@ -378,6 +382,7 @@ impl Default for SolverSection {
             stabilization_iterations: default_iterations(),
             warmstart_joints: false,
             impulse_joints: Vec::new(),
+            wheels: crate::sim::WheelMode::Bodies,
             gravity_m_s2: default_gravity(),
         }
     }

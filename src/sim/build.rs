@@ -2,7 +2,7 @@
 
 use super::convert::{from_rapier, pose_from_rapier, pose_to_rapier, to_rapier};
 use super::world::{Body, BodyKind, Simulation};
-use super::{Driver, InitialJoint, JointMode, Load, Setup, SolverSettings};
+use super::{Driver, InitialJoint, JointMode, Load, Setup, SolverSettings, WheelMode};
 use crate::elements::Wrench;
 use crate::error::{Error, Result};
 use crate::model::forward::{self, JointCoords};
@@ -32,10 +32,89 @@ pub(super) fn joint_axis_frame(j: &crate::model::Joint) -> Pose {
 
 fn mass_props(model: &Model, link: usize, offset: &Pose) -> Option<MassProperties> {
     let i = model.links[link].inertial?;
+    mass_props_with(model, link, offset, &i.inertia)
+}
+
+/// Which joints carry a wheel that `wheels = "folded"` merges into its carrier: continuous
+/// joints whose child is a leaf link (no child joints, in no closure) with a tyre, an inertia
+/// and its centre of mass on the axis (within 1 µm), and on which no prescribed motion, servo,
+/// joint coupling or commanded brake acts. Other joints stay as they are. (A commanded brake
+/// keeps its wheel a body: Rapier's solver locks it together with the carrier's joints; the
+/// folded wheel's lock, solved beside them, chatters on a light knuckle held by ball joints.)
+fn foldable_wheels(
+    model: &Model,
+    drivers: &[Driver],
+    servos: &[super::JointServo],
+    brakes: &[super::BrakeInput],
+) -> Vec<bool> {
+    use crate::model::ElementKind;
+    // joints whose brake a scene commands
+    let braked: Vec<usize> = brakes
+        .iter()
+        .flat_map(|b| b.elements.iter())
+        .filter_map(|&e| match model.elements.get(e).map(|s| &s.kind) {
+            Some(ElementKind::Brake { joint, .. }) => Some(*joint),
+            _ => None,
+        })
+        .collect();
+    model
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(ji, j)| {
+            let c = j.child;
+            let Some(i) = model.links[c].inertial else {
+                return false;
+            };
+            let com = i.origin.translation.vector;
+            let a = j.axis.normalize();
+            let off_axis = (com - a * com.dot(&a)).norm();
+            let (spin, _) = spin_inertia(model, c, &j.axis);
+            j.kind == JointKind::Continuous
+                && c != model.root
+                && off_axis < 1e-6
+                && spin > 0.0
+                && !model.joints.iter().any(|k| k.parent == c)
+                && !model.closures.iter().any(|k| k.body_a == c || k.body_b == c)
+                && model.elements.iter().any(|e| {
+                    matches!(e.kind, ElementKind::Tyre(_)) && (e.a.link == c || e.b.link == c)
+                })
+                && !model.elements.iter().any(|e| {
+                    matches!(e.kind, ElementKind::JointCoupling { input, output, .. } if input == ji || output == ji)
+                })
+                && !drivers.iter().any(|d| d.joint == ji)
+                && !servos.iter().any(|s| s.joint == ji)
+                && !braked.contains(&ji)
+        })
+        .collect()
+}
+
+/// A folded wheel's spin inertia aᵀ I a about its joint axis `axis` (the link frame) and its
+/// inertia less the spin, P I P with P = 1 − a aᵀ, in the inertial frame (both 0 without an
+/// inertial).
+fn spin_inertia(model: &Model, link: usize, axis: &Vector3<f64>) -> (f64, nalgebra::Matrix3<f64>) {
+    let Some(i) = model.links[link].inertial else {
+        return (0.0, nalgebra::Matrix3::zeros());
+    };
+    // the axis in the inertial frame
+    let a = i.origin.rotation.inverse() * axis.normalize();
+    let p = nalgebra::Matrix3::identity() - a * a.transpose();
+    ((a.transpose() * i.inertia * a)[0], p * i.inertia * p)
+}
+
+/// Mass properties of `link` at `offset` in its body with `inertia` (about the centre of mass,
+/// in the inertial frame) in place of its own.
+fn mass_props_with(
+    model: &Model,
+    link: usize,
+    offset: &Pose,
+    inertia: &nalgebra::Matrix3<f64>,
+) -> Option<MassProperties> {
+    let i = model.links[link].inertial?;
     let local = offset * i.origin;
     // Inertia about the COM in the body frame: R I Rᵀ.
     let r = local.rotation.to_rotation_matrix();
-    let ib = r.matrix() * i.inertia * r.matrix().transpose();
+    let ib = r.matrix() * inertia * r.matrix().transpose();
     let m = rapier3d_f64::math::Matrix::from_cols_array(&[
         ib[(0, 0)],
         ib[(1, 0)],
@@ -192,17 +271,45 @@ impl Simulation {
             ));
         }
         let world_poses = forward::link_poses(&model, &q);
+        let fold = if settings.wheels == WheelMode::Folded {
+            foldable_wheels(&model, &drivers, &servos, &brakes)
+        } else {
+            vec![false; model.joints.len()]
+        };
 
-        // Group links joined by fixed joints into bodies.
+        // Group links joined by fixed joints (and folded wheels) into bodies.
         let mut link_body = vec![usize::MAX; nl];
         let mut link_offset = vec![Pose::identity(); nl];
         let mut heads: Vec<usize> = Vec::new();
+        let mut folded = Vec::new();
         for &l in &model.order {
             match model.parent_joint(l) {
                 Some(ji) if model.joints[ji].kind == JointKind::Fixed => {
                     let j = &model.joints[ji];
                     link_body[l] = link_body[j.parent];
                     link_offset[l] = link_offset[j.parent] * j.origin;
+                }
+                Some(ji) if fold[ji] => {
+                    let j = &model.joints[ji];
+                    link_body[l] = link_body[j.parent];
+                    let base = link_offset[j.parent] * j.origin;
+                    link_offset[l] = base * forward::joint_motion(j, &q[ji]);
+                    let (inertia, _) = spin_inertia(&model, l, &j.axis);
+                    folded.push(super::wheel_spin::FoldedWheel {
+                        joint: ji,
+                        link: l,
+                        base,
+                        axis: j.axis.normalize(),
+                        inertia,
+                        carrier_inertia: f64::INFINITY,
+                        carrier_tensor: nalgebra::Matrix3::zeros(),
+                        angle: q[ji][0],
+                        spin: 0.0,
+                        spin_prev: 0.0,
+                        rel_before: 0.0,
+                        torque: 0.0,
+                        brake_capacity: 0.0,
+                    });
                 }
                 _ => {
                     link_body[l] = heads.len();
@@ -223,6 +330,10 @@ impl Simulation {
 
         let mut rigid_bodies = RigidBodySet::new();
         let mut bodies = Vec::with_capacity(heads.len());
+        // each body's inertia about its centre of mass in its frame (folded wheels' carriers)
+        let mut body_inertia = vec![nalgebra::Matrix3::<f64>::zeros(); heads.len()];
+        // and its mass and centre of mass (world, at the initial pose)
+        let mut body_mass = vec![(0.0, Vector3::zeros()); heads.len()];
         for (bi, &head) in heads.iter().enumerate() {
             let kind = if bi == link_body[model.root] {
                 if root_motion.is_some() {
@@ -245,7 +356,14 @@ impl Simulation {
             };
             let mut mp: Option<MassProperties> = None;
             for l in (0..nl).filter(|&l| link_body[l] == bi) {
-                if let Some(m) = mass_props(&model, l, &link_offset[l]) {
+                let props = match model.parent_joint(l) {
+                    Some(ji) if fold[ji] => {
+                        let (_, transverse) = spin_inertia(&model, l, &model.joints[ji].axis);
+                        mass_props_with(&model, l, &link_offset[l], &transverse)
+                    }
+                    _ => mass_props(&model, l, &link_offset[l]),
+                };
+                if let Some(m) = props {
                     mp = Some(match mp {
                         Some(acc) => acc + m,
                         None => m,
@@ -277,6 +395,12 @@ impl Simulation {
                 .can_sleep(false)
                 .enabled_rotations(true, true, true);
             if let Some(m) = mp {
+                let im = m.reconstruct_inertia_matrix();
+                body_inertia[bi] = nalgebra::Matrix3::from_fn(|r, c| im.col(c)[r]);
+                if kind == BodyKind::Dynamic {
+                    let com = world_poses[head] * nalgebra::Point3::from(from_rapier(m.local_com));
+                    body_mass[bi] = (m.mass(), com.coords);
+                }
                 builder = builder.additional_mass_properties(m);
             }
             let handle = rigid_bodies.insert(builder.build());
@@ -308,7 +432,7 @@ impl Simulation {
                 continue;
             };
             let j = &model.joints[ji];
-            if matches!(j.kind, JointKind::Fixed | JointKind::Floating) {
+            if matches!(j.kind, JointKind::Fixed | JointKind::Floating) || fold[ji] {
                 continue;
             }
             let (bp, bc) = (link_body[j.parent], link_body[j.child]);
@@ -418,6 +542,13 @@ impl Simulation {
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
             bodies,
+            fold_of_link: (0..nl)
+                .map(|l| folded.iter().position(|f| f.link == l))
+                .collect(),
+            fold_of_joint: (0..model.joints.len())
+                .map(|j| folded.iter().position(|f| f.joint == j))
+                .collect(),
+            folded,
             link_body,
             link_offset,
             elements,
@@ -463,6 +594,53 @@ impl Simulation {
             }
         }
         sim.set_initial(initial, &q)?;
+        // Folded wheels: the carrier's rate about the axis plus the initial joint rate.
+        for k in 0..sim.folded.len() {
+            let f = &sim.folded[k];
+            let carrier = &sim.rigid_bodies[sim.bodies[sim.link_body[f.link]].handle];
+            let (_, a) = f.centre_axis(&pose_from_rapier(carrier.position()));
+            let omega = from_rapier(carrier.angvel()).dot(&a);
+            let qdot = initial
+                .iter()
+                .find(|i| i.joint == f.joint)
+                .map(|i| i.qdot)
+                .unwrap_or(0.0);
+            // What the brake's lock turns against: the dynamic bodies' inertia about the axis
+            // through their common centre of mass with every joint held (the carrier's own
+            // when it is the only one; a held carrier turns less, which the lock tolerates).
+            let bi = sim.link_body[f.link];
+            let carrier_inertia = if sim.bodies[bi].kind == BodyKind::Dynamic {
+                let aw = pose_from_rapier(carrier.position()).rotation * f.base.rotation * f.axis;
+                let mass: f64 = body_mass.iter().map(|b| b.0).sum();
+                let com = body_mass.iter().map(|b| b.1 * b.0).sum::<Vector3<f64>>() / mass;
+                sim.bodies
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, b)| b.kind == BodyKind::Dynamic)
+                    .map(|(k, b)| {
+                        let r = pose_from_rapier(sim.rigid_bodies[b.handle].position())
+                            .rotation
+                            .to_rotation_matrix();
+                        let iw = r.matrix() * body_inertia[k] * r.matrix().transpose();
+                        let d = body_mass[k].1 - com;
+                        let perp = d - aw * d.dot(&aw);
+                        (aw.transpose() * iw * aw)[0] + body_mass[k].0 * perp.norm_squared()
+                    })
+                    .sum::<f64>()
+            } else {
+                f64::INFINITY
+            };
+            let carrier_tensor = body_inertia[bi];
+            let f = &mut sim.folded[k];
+            f.spin = omega + qdot;
+            f.spin_prev = f.spin;
+            f.carrier_inertia = if carrier_inertia > 0.0 {
+                carrier_inertia
+            } else {
+                f64::INFINITY
+            };
+            f.carrier_tensor = carrier_tensor;
+        }
         sim.apply_forces(0.0)?;
         Ok(sim)
     }
@@ -485,7 +663,10 @@ impl Simulation {
         }
         let mut touched = Vec::new();
         for (ji, j) in self.model.joints.iter().enumerate() {
-            if self.tree_impulse[ji].is_some() || j.kind.dofs() != 1 {
+            if self.tree_impulse[ji].is_some()
+                || j.kind.dofs() != 1
+                || self.fold_of_joint[ji].is_some()
+            {
                 continue;
             }
             let h = self.bodies[self.link_body[j.child]].handle;

@@ -107,7 +107,10 @@ impl Simulation {
         let pose = self.link_pose(link);
         let com = super::convert::from_rapier(rb.center_of_mass());
         let x = (pose * nalgebra::Point3::from(*p)).coords;
-        v + w.cross(&(x - com))
+        let spin = self
+            .relative_spin(link)
+            .map_or(nalgebra::Vector3::zeros(), |(c, s)| s.cross(&(x - c)));
+        v + w.cross(&(x - com)) + spin
     }
 
     /// Samples every control loop due at this step and commands its dampers.

@@ -31,24 +31,36 @@ impl Simulation {
     pub fn point_state(&self, link: usize, p: &Point3<f64>) -> (Vector3<f64>, Vector3<f64>) {
         let b = &self.rigid_bodies[self.bodies[self.link_body[link]].handle];
         let w = (pose_from_rapier(b.position()) * self.link_offset[link] * p).coords;
-        let v = from_rapier(b.velocity_at_point(to_rapier(&w)));
+        let mut v = from_rapier(b.velocity_at_point(to_rapier(&w)));
+        if let Some((c, spin)) = self.relative_spin(link) {
+            v += spin.cross(&(w - c));
+        }
         (w, v)
     }
 
     /// Angular velocity of a link, rad/s (world).
     pub fn link_angvel(&self, link: usize) -> Vector3<f64> {
-        from_rapier(self.rigid_bodies[self.bodies[self.link_body[link]].handle].angvel())
+        let w = from_rapier(self.rigid_bodies[self.bodies[self.link_body[link]].handle].angvel());
+        match self.relative_spin(link) {
+            Some((_, spin)) => w + spin,
+            None => w,
+        }
     }
 
     /// Kinematics of an element attachment frame.
     pub fn attachment_state(&self, a: &Attachment) -> AttachmentState {
         let b = &self.rigid_bodies[self.bodies[self.link_body[a.link]].handle];
         let pose = pose_from_rapier(b.position()) * self.link_offset[a.link] * a.pose;
-        AttachmentState {
+        let mut st = AttachmentState {
             pose,
             linvel: from_rapier(b.velocity_at_point(to_rapier(&pose.translation.vector))),
             angvel: from_rapier(b.angvel()),
+        };
+        if let Some((c, spin)) = self.relative_spin(a.link) {
+            st.angvel += spin;
+            st.linvel += spin.cross(&(pose.translation.vector - c));
         }
+        st
     }
 
     /// The coordinate(s) of joint `j` now.
@@ -193,13 +205,19 @@ impl Simulation {
         self.elements.iter().map(|e| e.potential_energy()).sum()
     }
 
-    /// Kinetic energy of all dynamic bodies, J.
+    /// Kinetic energy of all dynamic bodies (with the folded wheels' spin), J.
     pub fn kinetic_energy(&self) -> f64 {
         self.bodies
             .iter()
             .filter(|b| b.kind == BodyKind::Dynamic)
             .map(|b| self.rigid_bodies[b.handle].kinetic_energy())
-            .sum()
+            .sum::<f64>()
+            + self
+                .folded
+                .iter()
+                .filter(|f| self.bodies[self.link_body[f.link]].kind == BodyKind::Dynamic)
+                .map(|f| 0.5 * f.inertia * f.spin * f.spin)
+                .sum::<f64>()
     }
 
     /// Gravitational potential energy of the dynamic links relative to the world origin, J.

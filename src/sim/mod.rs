@@ -13,13 +13,14 @@ pub mod run;
 mod settings;
 pub mod signal;
 mod timings;
+pub mod wheel_spin;
 pub mod world;
 
 pub use inputs::{
     BrakeInput, Driver, InitialJoint, JointServo, JointTorque, LinkTorque, Load, RootMotion, Setup,
     SpeedControl,
 };
-pub use settings::{JointMode, SolverSettings};
+pub use settings::{JointMode, SolverSettings, WheelMode};
 pub use signal::Signal;
 pub use timings::StepTimings;
 pub use world::Simulation;

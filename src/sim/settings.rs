@@ -10,6 +10,19 @@ pub enum JointMode {
     Impulse,
 }
 
+/// How tyred wheels are mapped into Rapier.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WheelMode {
+    /// Every wheel a Rapier body on its revolute joint (default).
+    #[default]
+    Bodies,
+    /// Wheels that only spin merged into their carriers, the spin integrated beside Rapier
+    /// (`sim::wheel_spin`): fewer bodies and joint rows, the same dynamics for axisymmetric
+    /// wheels.
+    Folded,
+}
+
 /// Integration and solver settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolverSettings {
@@ -43,6 +56,8 @@ pub struct SolverSettings {
     /// `joints = Multibody`, multibodies only where they pay (e.g. a suspension linkage) and
     /// impulse joints between heavy subsystems (fifth wheel, kingpin).
     pub impulse_joints: Vec<String>,
+    /// Tyred wheels as bodies or folded into their carriers.
+    pub wheels: WheelMode,
 }
 
 impl Default for SolverSettings {
@@ -58,6 +73,7 @@ impl Default for SolverSettings {
             stabilization_iterations: 1,
             warmstart_joints: false,
             impulse_joints: Vec::new(),
+            wheels: WheelMode::Bodies,
         }
     }
 }

@@ -81,6 +81,12 @@ pub struct Simulation {
     pub link_body: Vec<usize>,
     /// Pose of each link frame in its body frame.
     pub link_offset: Vec<Pose>,
+    /// Folded wheels (`wheels = "folded"`), their spin states.
+    pub(super) folded: Vec<super::wheel_spin::FoldedWheel>,
+    /// Per link: its folded wheel.
+    pub(super) fold_of_link: Vec<Option<usize>>,
+    /// Per joint: its folded wheel.
+    pub(super) fold_of_joint: Vec<Option<usize>>,
     pub(super) elements: Vec<Box<dyn ForceElement>>,
     pub(super) wrenches: Vec<Wrench>,
     pub(super) closure_joints: Vec<ImpulseJointHandle>,
@@ -214,6 +220,7 @@ impl Simulation {
         if let Some(t0) = t0 {
             self.timings.rapier_s += t0.elapsed().as_secs_f64();
         }
+        self.turn_folded_wheels(h);
         self.t = t_next;
         Ok(())
     }
@@ -229,6 +236,11 @@ impl Simulation {
                 rb.reset_torques(false);
             }
         }
+        for f in &mut self.folded {
+            f.torque = 0.0;
+            f.brake_capacity = 0.0;
+        }
+        let extrapolate = dt > 0.0 && (self.steps > 0 || self.t > 0.0);
         // Body states for the elements. Rapier integrates with symplectic Euler, whose
         // velocities after a step belong half a step earlier than the positions; the elements
         // see the velocity extrapolated to the position's time, v + (v − v_prev)/2, which makes
@@ -274,11 +286,19 @@ impl Simulation {
                 let bi = self.link_body[a.link];
                 let bs = &self.snap[bi];
                 let pose = bs.pose * self.link_offset[a.link] * a.pose;
-                AttachmentState {
+                let mut st = AttachmentState {
                     pose,
                     linvel: bs.v + bs.w.cross(&(pose.translation.vector - bs.com)),
                     angvel: bs.w,
+                };
+                if let Some(k) = self.fold_of_link[a.link] {
+                    // the wheel spins about its axis relative to the carrier
+                    let (c, ax) = self.folded[k].centre_axis(&bs.pose);
+                    let extra = ax * (self.spin_at_forces(k, extrapolate) - bs.w.dot(&ax));
+                    st.angvel += extra;
+                    st.linvel += extra.cross(&(pose.translation.vector - c));
                 }
+                st
             };
             let (sa, sb) = (state(&spec.a), state(&spec.b));
             let w = self.elements[i].evaluate(&sa, &sb, dt);
@@ -296,13 +316,20 @@ impl Simulation {
             let pb = sb.pose.translation.vector;
             let r = w.reaction(&pa, &pb);
             for (link, wr, p) in [(spec.b.link, w, pb), (spec.a.link, r, pa)] {
-                let b = &self.bodies[self.link_body[link]];
+                let bi = self.link_body[link];
+                let torque = match self.fold_of_link[link] {
+                    Some(k) => {
+                        self.folded[k].take_axial(&self.snap[bi].pose, &wr.force, &p, &wr.torque)
+                    }
+                    None => wr.torque,
+                };
+                let b = &self.bodies[bi];
                 if b.kind != BodyKind::Dynamic {
                     continue;
                 }
                 let rb = &mut self.rigid_bodies[b.handle];
                 rb.add_force_at_point(to_rapier(&wr.force), to_rapier(&p), true);
-                rb.add_torque(to_rapier(&wr.torque), true);
+                rb.add_torque(to_rapier(&torque), true);
             }
             if let Some(c) = clock.as_mut() {
                 let now = std::time::Instant::now();
@@ -316,24 +343,16 @@ impl Simulation {
             }
         }
         self.apply_joint_elements(dt)?;
-        for jt in &self.torques {
-            let j = &self.model.joints[jt.joint];
-            let axis = (self.link_pose(j.parent) * j.origin).rotation * j.axis;
-            let tau = axis * (jt.torque)(self.t);
-            for (link, sign) in [(j.child, 1.0), (j.parent, -1.0)] {
-                let b = &self.bodies[self.link_body[link]];
-                if b.kind == BodyKind::Dynamic {
-                    self.rigid_bodies[b.handle].add_torque(to_rapier(&(tau * sign)), true);
-                }
-            }
+        for k in 0..self.torques.len() {
+            let (j, tau) = (self.torques[k].joint, (self.torques[k].torque)(self.t));
+            self.add_joint_torque(j, tau);
         }
-        for lt in &self.link_torques {
-            let b = &self.bodies[self.link_body[lt.link]];
-            if b.kind == BodyKind::Dynamic {
-                let axis = self.link_pose(lt.link).rotation * lt.axis;
-                let tau = axis * (lt.torque)(self.t);
-                self.rigid_bodies[b.handle].add_torque(to_rapier(&tau), true);
-            }
+        for k in 0..self.link_torques.len() {
+            let lt = &self.link_torques[k];
+            let link = lt.link;
+            let tau = self.link_pose(link).rotation * lt.axis * (lt.torque)(self.t);
+            let zero = Vector3::zeros();
+            self.add_link_wrench(link, &zero, &zero, &tau);
         }
         if let Some(mut sc) = self.speed_control.take() {
             let l = sc.link;
@@ -343,27 +362,19 @@ impl Simulation {
                 .dot(&(pose.rotation * Vector3::x()));
             let tau = sc.update(v, dt) / sc.joints.len() as f64;
             for &ji in &sc.joints {
-                let j = &self.model.joints[ji];
-                let axis = (self.link_pose(j.parent) * j.origin).rotation * j.axis;
-                for (link, sign) in [(j.child, 1.0), (j.parent, -1.0)] {
-                    let b = &self.bodies[self.link_body[link]];
-                    if b.kind == BodyKind::Dynamic {
-                        self.rigid_bodies[b.handle]
-                            .add_torque(to_rapier(&(axis * tau * sign)), true);
-                    }
-                }
+                self.add_joint_torque(ji, tau);
             }
             self.speed_control = Some(sc);
         }
-        for l in &self.loads {
-            let b = &self.bodies[self.link_body[l.link]];
-            if b.kind != BodyKind::Dynamic {
-                continue;
-            }
+        for k in 0..self.loads.len() {
+            let l = &self.loads[k];
+            let link = l.link;
             let f = (l.force)(self.t);
-            let rb = &mut self.rigid_bodies[b.handle];
-            let p = pose_from_rapier(rb.position()) * self.link_offset[l.link] * l.point;
-            rb.add_force_at_point(to_rapier(&f), to_rapier(&p.coords), false);
+            let p = (self.link_pose(link) * l.point).coords;
+            self.add_link_wrench(link, &f, &p, &Vector3::zeros());
+        }
+        if dt > 0.0 {
+            self.advance_spins(dt);
         }
         if let Some(c) = clock {
             self.timings.other_s += c.elapsed().as_secs_f64();
@@ -421,6 +432,11 @@ impl Simulation {
                     let st = self.joint_state_at_forces(joint);
                     self.elements[i].evaluate_joints(st, (0.0, 0.0), dt);
                     let capacity = self.elements[i].outputs()[1];
+                    if let Some(k) = self.fold_of_joint[joint] {
+                        // Coulomb friction in the spin's own step (wheel_spin)
+                        self.folded[k].brake_capacity += capacity;
+                        continue;
+                    }
                     // A released brake that never acted adds no motor row to Rapier's solver.
                     if capacity > 0.0 || self.brake_engaged[joint] {
                         self.brake_engaged[joint] = true;
@@ -518,6 +534,10 @@ impl Simulation {
         );
         let q = forward::joint_coordinates(jt, &pp, &pc)[0];
         let axis = (pp * jt.origin).rotation * jt.axis;
+        if let Some(k) = self.fold_of_joint[j] {
+            let extrapolate = self.steps > 0 || self.t > 0.0;
+            return (q, self.spin_at_forces(k, extrapolate) - bp.w.dot(&axis));
+        }
         let rate = if jt.kind == crate::model::JointKind::Prismatic {
             let x = pc.translation.vector;
             let vc = bc.v + bc.w.cross(&(x - bc.com));
@@ -533,6 +553,10 @@ impl Simulation {
     /// force along a prismatic one (at the child's origin), on the child with the reaction on
     /// the parent.
     fn apply_joint_effort(&mut self, j: usize, effort: f64) {
+        if self.fold_of_joint[j].is_some() {
+            self.add_joint_torque(j, effort);
+            return;
+        }
         let jt = &self.model.joints[j];
         let axis = (self.link_pose(jt.parent) * jt.origin).rotation * jt.axis;
         let at = self.link_pose(jt.child).translation.vector;
@@ -553,6 +577,24 @@ impl Simulation {
     /// Fails with [`Error::Diverged`] when a body's state is not finite or runs away (a speed
     /// above 1000 m/s, a rate above 10⁴ rad/s or a position 1000 km out, of a dynamic body).
     pub(super) fn check_state(&self) -> Result<()> {
+        for f in &self.folded {
+            let name = &self.model.links[f.link].name;
+            if !(f.spin.is_finite() && f.angle.is_finite()) {
+                return Err(Error::Diverged {
+                    t: self.t,
+                    what: format!("folded wheel \"{name}\" has a non-finite spin"),
+                });
+            }
+            if f.spin.abs() > 1e4 {
+                return Err(Error::Diverged {
+                    t: self.t,
+                    what: format!(
+                        "folded wheel \"{name}\" runs away (spin {:.3e} rad/s); try a smaller step",
+                        f.spin
+                    ),
+                });
+            }
+        }
         for b in &self.bodies {
             let rb = &self.rigid_bodies[b.handle];
             let p = from_rapier(rb.translation());

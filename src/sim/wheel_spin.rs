@@ -1,0 +1,321 @@
+//! Folded wheels (`[solver] wheels = "folded"`): a tyred wheel's spin as a state of its own
+//! instead of a Rapier body on a revolute joint.
+//!
+//! A wheel on a continuous joint whose only business is spinning (a leaf link carrying a tyre,
+//! its centre of mass on the axis, no servo, prescribed motion or coupling on the joint) is
+//! merged into its carrier's Rapier body with its mass and its inertia less the spin
+//! component, P I P with P = 1 − a aᵀ (a the spin axis). What the merged body lacks is the spin
+//! degree of freedom, integrated here with the same symplectic Euler step Rapier takes:
+//!
+//! I_s ẇ = M_a + T_drive + T_brake,  q̇ = w − Ω·a (q by the trapezoid of the rates),
+//!
+//! with w the wheel's absolute rate about a, Ω the carrier's angular velocity, M_a the axial
+//! moment of every force on the wheel link (the tyre's F_x R and M_y) about the joint's origin,
+//! T_drive the joint torques (speed control, joint-torque inputs; their reactions on the
+//! carrier), and the brake's Coulomb torque |T_brake| ≤ T_cap opposing the relative rate,
+//! implicit: the wheel locks exactly when the step would reverse its relative rate. The
+//! carrier takes the rest of each wrench on the wheel, the brake's and drive's reactions and
+//! the gyroscopic moment −I_s w (Ω × a) of the spinning wheel (exact for an axisymmetric wheel:
+//! the spin separates from the carrier's motion). The wheel link's pose is the carrier's
+//! with the joint's rotation by q, so tyres, probes and recorded poses see a spinning wheel.
+//!
+//! Each folded wheel removes a body and the five constraint rows of its revolute joint from
+//! Rapier's solver: the tractor-semitrailer's ten wheels are about a third of its joint
+//! rows (docs/vehicle.md, performance).
+
+use super::convert::to_rapier;
+use crate::model::{forward, Joint, Pose};
+use nalgebra::Vector3;
+
+/// One folded wheel's spin state.
+#[derive(Debug, Clone)]
+pub struct FoldedWheel {
+    /// The spin joint.
+    pub joint: usize,
+    /// The wheel link (the joint's child).
+    pub link: usize,
+    /// The joint's frame in the carrier body's frame.
+    pub base: Pose,
+    /// The spin axis in the joint's frame (unit).
+    pub axis: Vector3<f64>,
+    /// Spin inertia I_s about the axis, kg m².
+    pub inertia: f64,
+    /// The inertia the wheel's brake turns against, kg m²: the dynamic bodies' about the axis
+    /// through their common centre of mass with the joints held (a free carrier's own;
+    /// infinite for a fixed carrier). The lock solves for both rates with it.
+    pub carrier_inertia: f64,
+    /// The carrier body's inertia tensor about its centre of mass, in its frame, kg m² (zero
+    /// for a fixed or kinematic carrier).
+    pub carrier_tensor: nalgebra::Matrix3<f64>,
+    /// Joint coordinate q, rad.
+    pub angle: f64,
+    /// Absolute rate w about the axis, rad/s.
+    pub spin: f64,
+    /// The rate before the last step, rad/s (for the mid-step extrapolation).
+    pub spin_prev: f64,
+    /// The relative rate w − Ω·a at the start of the step, rad/s.
+    pub rel_before: f64,
+    /// Axial torque accumulated for the coming step, N m.
+    pub torque: f64,
+    /// The brake's torque capacity for the coming step, N m.
+    pub brake_capacity: f64,
+}
+
+impl FoldedWheel {
+    /// The joint's world origin and spin axis for the carrier body at `carrier`.
+    pub fn centre_axis(&self, carrier: &Pose) -> (Vector3<f64>, Vector3<f64>) {
+        let f = carrier * self.base;
+        (f.translation.vector, f.rotation * self.axis)
+    }
+
+    /// Takes the axial moment about the joint of a force at world `point` and a torque on
+    /// the wheel into the spin's torque; returns the torque left for the carrier (with the
+    /// force at the point), for the carrier body at `carrier`.
+    pub fn take_axial(
+        &mut self,
+        carrier: &Pose,
+        force: &Vector3<f64>,
+        point: &Vector3<f64>,
+        torque: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let (c, a) = self.centre_axis(carrier);
+        let axial = (torque + (point - c).cross(force)).dot(&a);
+        self.torque += axial;
+        torque - a * axial
+    }
+
+    /// The spinning wheel's moment on its carrier over the next step `h` (s), for the carrier
+    /// at `carrier` turning at `omega` (world): −I_s w (Ω × a), with Ω the midpoint of the
+    /// carrier's rate now and its rate after the step under this moment alone (the implicit
+    /// midpoint rule: I_c ΔΩ = h K (Ω + Ω')/2, K Ω = I_s w a × Ω). The explicit moment would
+    /// grow the nutation by √(1 + (h I_s w / I_c)²) a step: unstable on a light carrier.
+    pub fn gyroscopic_moment(&self, carrier: &Pose, omega: &Vector3<f64>, h: f64) -> Vector3<f64> {
+        let (_, a) = self.centre_axis(carrier);
+        let k = (a * (self.inertia * self.spin)).cross_matrix();
+        let r = carrier.rotation.to_rotation_matrix();
+        let ic = r.matrix() * self.carrier_tensor * r.matrix().transpose();
+        let next = (ic - k * (0.5 * h))
+            .lu()
+            .solve(&((ic + k * (0.5 * h)) * omega))
+            .filter(|_| ic.norm() > 0.0)
+            .unwrap_or(*omega);
+        k * (omega + next) * 0.5
+    }
+
+    /// The wheel link's pose in the carrier body's frame at the current angle.
+    pub fn link_offset(&self, joint: &Joint) -> Pose {
+        self.base * forward::joint_motion(joint, &[self.angle])
+    }
+
+    /// Advances the spin over `h` (s) with the accumulated torque and brake capacity, the
+    /// carrier's angular velocity component `omega_a` about the axis held; returns the brake
+    /// torque applied to the wheel (N m, about the axis; its reaction acts on the carrier).
+    pub fn advance(&mut self, omega_a: f64, h: f64) -> f64 {
+        let free = self.spin + h * self.torque / self.inertia;
+        let rel = free - omega_a;
+        let cap = self.brake_capacity.max(0.0);
+        // The brake torque T changes the relative rate by h T (1/I_s + 1/I_c) over the step
+        // (the carrier takes −T): it locks when that can cancel the relative rate. I_c is the
+        // assembly's with its joints held, at least what the carrier turns against: a freer
+        // carrier leaves a relative rate of the other sign, at most I_s/I_c of it, for the
+        // next step (a geometric decay where I_s < I_c, as for every vehicle's wheel).
+        let compliance = 1.0 / self.inertia + 1.0 / self.carrier_inertia;
+        let brake = if rel.abs() <= h * cap * compliance {
+            -rel / (h * compliance)
+        } else {
+            -rel.signum() * cap
+        };
+        let next = free + h * brake / self.inertia;
+        self.rel_before = self.spin - omega_a;
+        self.spin_prev = self.spin;
+        self.spin = next;
+        brake
+    }
+
+    /// Turns the wheel over the step `h` (s) just taken, the carrier now turning at `omega_a`
+    /// about the axis: by the trapezoid of the relative rates before and after the step
+    /// (exact under constant torques).
+    pub fn turn(&mut self, omega_a: f64, h: f64) {
+        self.angle += 0.5 * h * (self.rel_before + (self.spin - omega_a));
+    }
+}
+
+impl super::Simulation {
+    /// The folded wheel `k`'s rate as the force elements see it: extrapolated to the
+    /// positions' time like the bodies' velocities (`extrapolate`), w + (w − w_prev)/2.
+    pub(super) fn spin_at_forces(&self, k: usize, extrapolate: bool) -> f64 {
+        let f = &self.folded[k];
+        if extrapolate {
+            1.5 * f.spin - 0.5 * f.spin_prev
+        } else {
+            f.spin
+        }
+    }
+
+    /// A folded wheel link's spin relative to its carrier now: the joint's world origin and
+    /// the angular velocity (w − Ω·a) a it adds to the carrier's (`None` for other links).
+    pub(super) fn relative_spin(&self, link: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        use super::convert::{from_rapier, pose_from_rapier};
+        let f = &self.folded[self.fold_of_link[link]?];
+        let rb = &self.rigid_bodies[self.bodies[self.link_body[link]].handle];
+        let (c, a) = f.centre_axis(&pose_from_rapier(rb.position()));
+        Some((c, a * (f.spin - from_rapier(rb.angvel()).dot(&a))))
+    }
+
+    /// Adds a force at world `point` and a torque to `link`'s body; on a folded wheel the axial
+    /// moment about the joint goes to the spin, the rest to the carrier.
+    pub(super) fn add_link_wrench(
+        &mut self,
+        link: usize,
+        force: &Vector3<f64>,
+        point: &Vector3<f64>,
+        torque: &Vector3<f64>,
+    ) {
+        let bi = self.link_body[link];
+        let mut torque = *torque;
+        if let Some(k) = self.fold_of_link[link] {
+            torque = self.folded[k].take_axial(&self.snap[bi].pose, force, point, &torque);
+        }
+        let b = &self.bodies[bi];
+        if b.kind != super::world::BodyKind::Dynamic {
+            return;
+        }
+        let rb = &mut self.rigid_bodies[b.handle];
+        if force.iter().any(|x| *x != 0.0) {
+            rb.add_force_at_point(to_rapier(force), to_rapier(point), true);
+        }
+        rb.add_torque(to_rapier(&torque), true);
+    }
+
+    /// A torque `tau` (N m) about one-DoF joint `j`'s axis on its child, the reaction on its
+    /// parent; on a folded wheel's joint the child's share drives the spin.
+    pub(super) fn add_joint_torque(&mut self, j: usize, tau: f64) {
+        let jt = &self.model.joints[j];
+        let (parent, child) = (jt.parent, jt.child);
+        let axis = (self.link_pose(parent) * jt.origin).rotation * jt.axis;
+        let zero = Vector3::zeros();
+        match self.fold_of_joint[j] {
+            Some(k) => self.folded[k].torque += tau,
+            None => self.add_link_wrench(child, &zero, &zero, &(axis * tau)),
+        }
+        // (a folded wheel's parent is its carrier)
+        if self.fold_of_joint[j].is_some() {
+            let bi = self.link_body[parent];
+            let b = &self.bodies[bi];
+            if b.kind == super::world::BodyKind::Dynamic {
+                self.rigid_bodies[b.handle].add_torque(to_rapier(&(axis * -tau)), true);
+            }
+        } else {
+            self.add_link_wrench(parent, &zero, &zero, &(axis * -tau));
+        }
+    }
+
+    /// Advances every folded wheel's spin over `h` (s) and applies the brake's reaction and
+    /// the gyroscopic moment to the carrier; clears the accumulated torques.
+    pub(super) fn advance_spins(&mut self, h: f64) {
+        use super::convert::{from_rapier, pose_from_rapier};
+        for k in 0..self.folded.len() {
+            let bi = self.link_body[self.folded[k].link];
+            let b = &self.bodies[bi];
+            let rb = &self.rigid_bodies[b.handle];
+            let carrier = pose_from_rapier(rb.position());
+            let omega = from_rapier(rb.angvel());
+            let dynamic = b.kind == super::world::BodyKind::Dynamic;
+            let handle = b.handle;
+            let f = &mut self.folded[k];
+            let (_, a) = f.centre_axis(&carrier);
+            let gyro = f.gyroscopic_moment(&carrier, &omega, h);
+            let brake = f.advance(omega.dot(&a), h);
+            f.torque = 0.0;
+            f.brake_capacity = 0.0;
+            if dynamic {
+                self.rigid_bodies[handle].add_torque(to_rapier(&(gyro - a * brake)), true);
+            }
+        }
+    }
+}
+
+impl super::Simulation {
+    /// After Rapier's step of `h` (s): each folded wheel's angle from the carrier's new rate,
+    /// and its link's pose in the carrier.
+    pub(super) fn turn_folded_wheels(&mut self, h: f64) {
+        use super::convert::{from_rapier, pose_from_rapier};
+        for k in 0..self.folded.len() {
+            let f = &self.folded[k];
+            let rb = &self.rigid_bodies[self.bodies[self.link_body[f.link]].handle];
+            let (_, a) = f.centre_axis(&pose_from_rapier(rb.position()));
+            let omega_a = from_rapier(rb.angvel()).dot(&a);
+            let f = &mut self.folded[k];
+            f.turn(omega_a, h);
+            let offset = f.link_offset(&self.model.joints[f.joint]);
+            self.link_offset[f.link] = offset;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wheel(spin: f64) -> FoldedWheel {
+        FoldedWheel {
+            joint: 0,
+            link: 0,
+            base: Pose::identity(),
+            axis: Vector3::y(),
+            inertia: 20.0,
+            carrier_inertia: f64::INFINITY,
+            carrier_tensor: nalgebra::Matrix3::zeros(),
+            angle: 0.0,
+            spin,
+            spin_prev: spin,
+            rel_before: 0.0,
+            torque: 0.0,
+            brake_capacity: 0.0,
+        }
+    }
+
+    /// Under a constant torque T the rate grows by T h / I a step (symplectic Euler) and the
+    /// angle by the trapezoid of the rates: after n steps w = n T h / I, q = T (n h)²/(2 I).
+    #[test]
+    fn a_constant_torque_spins_the_wheel_up_as_symplectic_euler() {
+        let mut w = wheel(0.0);
+        let (t, h, n) = (100.0, 1e-3, 1000);
+        for _ in 0..n {
+            w.torque = t;
+            w.advance(0.0, h);
+            w.turn(0.0, h);
+        }
+        let nf = n as f64;
+        assert!((w.spin - nf * t * h / 20.0).abs() < 1e-12, "{}", w.spin);
+        let q = t * (h * nf).powi(2) / (2.0 * 20.0);
+        assert!((w.angle - q).abs() < 1e-12, "{} vs {q}", w.angle);
+    }
+
+    /// A brake of capacity C decelerates a free wheel at C/I and holds it at the carrier's
+    /// rate once stopped, with exactly the torque that holds it (here against a drive torque
+    /// below the capacity): the relative rate is 0, not a chatter about it.
+    #[test]
+    fn a_brake_stops_the_wheel_and_holds_it() {
+        let mut w = wheel(10.0);
+        let (cap, h) = (2000.0, 1e-3);
+        // 10 rad/s at 100 rad/s² stops in 0.1 s
+        let mut steps = 0;
+        while w.spin - 0.5 > 0.0 && steps < 1000 {
+            w.brake_capacity = cap;
+            let b = w.advance(0.5, h);
+            if w.spin > 0.5 {
+                assert_eq!(b, -cap);
+            }
+            steps += 1;
+        }
+        assert!((95..=96).contains(&steps), "{steps}");
+        for _ in 0..100 {
+            w.brake_capacity = cap;
+            w.torque = 500.0;
+            let b = w.advance(0.5, h);
+            assert!((w.spin - 0.5).abs() < 1e-12, "{}", w.spin);
+            assert!((b + 500.0).abs() < 1e-9, "{b}");
+        }
+    }
+}

@@ -1,0 +1,219 @@
+//! Folded wheels (`[solver] wheels = "folded"`, src/sim/wheel_spin.rs) against closed forms and
+//! against the same wheel as a Rapier body on its revolute joint: spin-up under a joint torque,
+//! a gyroscope's precession, a commanded brake (which keeps its wheel a body), and the ride
+//! run of the tractor-semitrailer (the cab's comfort figures).
+mod common;
+
+use truckdyn::scene::Scene;
+
+/// A carrier on a floating joint 5 m above the road (the tyre never touches it) with a 30 kg
+/// wheel (I_s = 20 kg m² about y, 11 kg m² across) on a continuous joint, with a brake.
+fn gyro_files(dir: &std::path::Path) {
+    let tir = common::repo("urdf/tyres/CityBus_Pac02Tire.tir");
+    std::fs::write(
+        dir.join("gyro.urdf"),
+        format!(
+            r#"<robot name="gyro" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  <link name="carrier"><inertial><mass value="50"/><inertia ixx="4" ixy="0" ixz="0" iyy="3" iyz="0" izz="4"/></inertial></link>
+  <link name="wheel"><inertial><mass value="30"/><inertia ixx="11" ixy="0" ixz="0" iyy="20" iyz="0" izz="11"/></inertial></link>
+  <joint name="free" type="floating"><parent link="world"/><child link="carrier"/><origin xyz="0 0 5"/></joint>
+  <joint name="spin" type="continuous"><parent link="carrier"/><child link="wheel"/><origin xyz="0 0.3 0"/><axis xyz="0 1 0"/></joint>
+  <truckdyn:tyre name="tyre" link="wheel" tir="{}" contact="point"/>
+  <truckdyn:brake name="brake" joint="spin" gain="100"/>
+</robot>"#,
+            tir.display()
+        ),
+    )
+    .unwrap();
+}
+
+/// Runs the gyro scene with `extra` TOML (inputs, initial conditions) in `wheels` mode.
+fn run_gyro(
+    dir: &std::path::Path,
+    wheels: &str,
+    duration: f64,
+    extra: &str,
+) -> truckdyn::sim::probes::Recorder {
+    let text = format!(
+        "model = \"gyro.urdf\"\n[run]\nduration_s = {duration}\noutput_dt_s = 0.01\n\
+         [solver]\ngravity_m_s2 = [0.0, 0.0, 0.0]\njoints = \"impulse\"\niterations = 4\n\
+         wheels = \"{wheels}\"\n\
+         [[probes]]\nname = \"spin\"\ntype = \"angular_velocity\"\nlink = \"wheel\"\nframe = \"link\"\n\
+         [[probes]]\nname = \"carrier\"\ntype = \"attitude\"\nlink = \"carrier\"\n\
+         [[probes]]\nname = \"q\"\ntype = \"joint\"\njoint = \"spin\"\n{extra}"
+    );
+    std::fs::write(dir.join(format!("{wheels}.toml")), text).unwrap();
+    let scene = Scene::load(&dir.join(format!("{wheels}.toml"))).unwrap();
+    scene.run(&mut |_| {}).unwrap()
+}
+
+/// A joint torque T on the wheel spins it up at T/I_s about the carrier, and the carrier the
+/// other way at T/I_c' (its inertia about the axis with the wheel's transverse share, 3 + 8
+/// kg m² plus the wheel's mass 0.3 m off the centre of mass is about x, not y): the relative
+/// rate after t is T t (1/I_s + 1/I_c). Both mappings, against the closed form, to 1e-9.
+#[test]
+fn a_joint_torque_spins_a_folded_wheel_up_as_the_closed_form() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let extra = "[[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = { type = \"constant\", value = 40.0 }\n";
+    // the carrier's inertia about y with the wheel folded in: 3 + (8 across... ) — the wheel's
+    // own y inertia leaves with the spin, its mass sits on the y axis: no parallel-axis term
+    let (t_end, tau, i_s, i_c) = (1.0, 40.0, 20.0, 3.0);
+    for wheels in ["bodies", "folded"] {
+        let rec = run_gyro(dir.path(), wheels, t_end, extra);
+        let t = rec.column("t_s").unwrap();
+        let w = rec.column("spin_y_rad_s").unwrap();
+        let n = t.len() - 1;
+        // the wheel's absolute rate T t / I_s
+        let want = tau * t[n] / i_s;
+        println!(
+            "{wheels}: spin {} rad/s at {} s, closed form {want}",
+            w[n], t[n]
+        );
+        assert!(
+            (w[n] - want).abs() < 1e-9 * want,
+            "{wheels}: {} vs {want}",
+            w[n]
+        );
+        let q = rec.column("q_rad").unwrap();
+        // the relative angle ½ c t², c = T (1/I_s + 1/I_c), compared modulo a turn: the folded
+        // wheel's trapezoid is exact; Rapier's symplectic Euler over its 4 sub-steps leads by
+        // ½ c t h/4
+        let c = tau * (1.0 / i_s + 1.0 / i_c);
+        let want = 0.5 * c * t[n] * t[n];
+        let off = (q[n] - want + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        println!(
+            "{wheels}: angle {} rad, closed form {want} (mod 2π: {off:e} off)",
+            q[n]
+        );
+        // (the body's lead agrees within 0.2 %, its joint's residual)
+        let (lead, tol) = if wheels == "folded" {
+            (0.0, 1e-9 * want)
+        } else {
+            let lead = 0.5 * c * t[n] * 1e-3 / 4.0;
+            (lead, 0.01 * lead)
+        };
+        assert!((off - lead).abs() < tol, "{wheels}: {} vs {want}", q[n]);
+    }
+}
+
+/// A brake of capacity C = g p decelerates a wheel spinning at w₀ relative to its carrier at
+/// C (1/I_s + 1/I_c) and holds it locked: w₀ = 10 rad/s, C = 100 N m stops it after
+/// w₀ / (C (1/20 + 1/3)) = 0.2609 s. A commanded brake keeps its wheel a Rapier body under
+/// `wheels = "folded"` (its lock is solved with the carrier's joints): the two records agree
+/// bit for bit, and follow the closed form.
+#[test]
+fn a_commanded_brake_keeps_its_wheel_a_body() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let extra = "[[initial]]\njoint = \"spin\"\nqdot = 10.0\n\
+                 [[inputs]]\ntype = \"brake_pressure\"\nsignal = { type = \"constant\", value = 1.0 }\n\
+                 [[probes]]\nname = \"rate\"\ntype = \"angular_velocity\"\nlink = \"carrier\"\nframe = \"link\"\n";
+    let stop = 10.0 / (100.0 * (1.0 / 20.0 + 1.0 / 3.0));
+    let recs: Vec<_> = ["bodies", "folded"]
+        .iter()
+        .map(|w| run_gyro(dir.path(), w, 0.6, extra))
+        .collect();
+    assert_eq!(recs[0].rows, recs[1].rows);
+    let rec = &recs[0];
+    let t = rec.column("t_s").unwrap();
+    let ws = rec.column("spin_y_rad_s").unwrap();
+    let wc = rec.column("rate_y_rad_s").unwrap();
+    let rel: Vec<f64> = ws.iter().zip(&wc).map(|(a, b)| a - b).collect();
+    // halfway to the stop: the linear decay
+    let k = t.iter().position(|&x| x >= 0.5 * stop).unwrap();
+    let want = 10.0 * (1.0 - t[k] / stop);
+    println!("relative rate {} at {} s, closed form {want}", rel[k], t[k]);
+    assert!((rel[k] - want).abs() < 1e-9, "{} vs {want}", rel[k]);
+    let after = t.iter().position(|&x| x >= stop + 0.02).unwrap();
+    let creep = rel[after..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    println!("largest relative rate after the stop {creep:e} rad/s");
+    assert!(creep < 1e-3, "{creep}");
+}
+
+/// A gyroscope: the wheel spinning at w = 100 rad/s (I_s = 20 kg m²) and a constant torque
+/// τ = 100 N m on the carrier about x precess the spin axis about z at τ/(I_s w) = 0.05 rad/s
+/// (the fast-top limit; the nutation's amplitude is about τ I_t/(I_s w)² = 4e-4 rad). The
+/// folded wheel's gyroscopic moment on its carrier against that closed form (1 %; 0.26 %
+/// measured) and against Rapier's own gyroscopic integration of the wheel body (0.1 % of the
+/// turn; 0.02 % measured).
+#[test]
+fn a_folded_wheel_precesses_like_a_gyroscope() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let extra = "[[initial]]\njoint = \"spin\"\nqdot = 100.0\n\
+                 [[inputs]]\ntype = \"torque\"\nlink = \"carrier\"\naxis = [1.0, 0.0, 0.0]\n\
+                 signal = { type = \"constant\", value = 100.0 }\n";
+    let t_end = 2.0;
+    let mut yaw_end = Vec::new();
+    for wheels in ["bodies", "folded"] {
+        let rec = run_gyro(dir.path(), wheels, t_end, extra);
+        let yaw = rec.column("carrier_yaw_rad").unwrap();
+        let t = rec.column("t_s").unwrap();
+        let n = t.len() - 1;
+        let want = 100.0 / (20.0 * 100.0) * t[n];
+        println!(
+            "{wheels}: yaw {} rad at {} s, precession {want}",
+            yaw[n], t[n]
+        );
+        assert!(
+            (yaw[n].abs() - want).abs() < 0.01 * want,
+            "{wheels}: {}",
+            yaw[n]
+        );
+        yaw_end.push(yaw[n]);
+    }
+    assert!(
+        (yaw_end[0] - yaw_end[1]).abs() < 1e-3 * yaw_end[0].abs(),
+        "{yaw_end:?}"
+    );
+}
+
+/// The tractor-semitrailer's rough-road ride (IFS, class C at 80 km/h, 25 s) with its ten
+/// wheels folded against the same run with them as bodies: every comfort figure of the cab
+/// points and the seat within 0.6 % (at most 0.31 % measured, lateral figures above 4 Hz).
+/// For scale, halving the step moves the B-pillar's vertical r.m.s. 0.7 % and the solver's
+/// settings move the cab floor's lateral figure 1–2 %: the two mappings agree within the
+/// solver's own accuracy.
+#[test]
+fn folded_wheels_ride_as_wheel_bodies() {
+    use truckdyn::sim::WheelMode;
+    let mut figures = Vec::new();
+    for wheels in [WheelMode::Bodies, WheelMode::Folded] {
+        let mut scene = Scene::load(&common::repo("scenes/ride_rough_ifs.toml")).unwrap();
+        scene.spec.run.duration_s = 25.0;
+        scene.spec.solver.wheels = wheels;
+        let (sim, _) = scene.build().unwrap();
+        let bodies = sim.bodies.len();
+        drop(sim);
+        let rec = scene.run(&mut |_| {}).unwrap();
+        let c = scene.comfort(&rec).unwrap();
+        println!("{wheels:?}: {bodies} Rapier bodies");
+        figures.push((bodies, c));
+    }
+    assert_eq!(
+        figures[0].0 - figures[1].0,
+        10,
+        "the ten wheels leave Rapier"
+    );
+    for ((col, _, a), (_, _, b)) in figures[0].1.iter().zip(&figures[1].1) {
+        for (x, y, what) in [
+            (a.weighted_rms_m_s2, b.weighted_rms_m_s2, "weighted r.m.s."),
+            (
+                a.weighted_rms_above_4hz_m_s2,
+                b.weighted_rms_above_4hz_m_s2,
+                "above 4 Hz",
+            ),
+            (a.vdv_m_s1_75, b.vdv_m_s1_75, "VDV"),
+        ] {
+            let d = (y - x).abs() / x;
+            println!(
+                "{col} {what}: bodies {x:.5}, folded {y:.5} ({:.2} %)",
+                100.0 * d
+            );
+            assert!(d < 0.006, "{col} {what}: {x} vs {y}");
+        }
+    }
+}
