@@ -217,3 +217,32 @@ fn folded_wheels_ride_as_wheel_bodies() {
         }
     }
 }
+
+/// A folded wheel's spin joint has no Rapier joint and so no reaction: a `joint_reaction`
+/// probe on it is refused naming the probe, the joint and the setting; the wheel as a body
+/// reports it.
+#[test]
+fn a_folded_joint_refuses_a_reaction_probe() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let probe = "[[probes]]\nname = \"r\"\ntype = \"joint_reaction\"\njoint = \"spin\"\n";
+    for wheels in ["bodies", "folded"] {
+        let text = format!(
+            "model = \"gyro.urdf\"\n[run]\nduration_s = 0.01\n[solver]\njoints = \"impulse\"\n\
+             wheels = \"{wheels}\"\n{probe}"
+        );
+        std::fs::write(dir.path().join("r.toml"), text).unwrap();
+        let scene = Scene::load(&dir.path().join("r.toml")).unwrap();
+        let r = scene.run(&mut |_| {});
+        match wheels {
+            "bodies" => assert!(r.is_ok(), "{:?}", r.err()),
+            _ => {
+                let e = r.err().expect("refused").to_string();
+                assert!(
+                    e.contains("probe \"r\"") && e.contains("\"spin\"") && e.contains("folded"),
+                    "{e}"
+                );
+            }
+        }
+    }
+}

@@ -232,6 +232,13 @@ impl Probe {
             }
         }
         if let ProbeKind::JointReaction { joint } = self.kind {
+            if sim.fold_of_joint[joint].is_some() {
+                return Err(Error::Input(format!(
+                    "probe \"{}\": joint \"{}\" is a folded wheel's spin joint (solver.wheels = \"folded\"), \
+                     which reports no reaction; set wheels = \"bodies\"",
+                    self.name, sim.model.joints[joint].name
+                )));
+            }
             if sim.joint_reaction(joint).is_none() {
                 return Err(Error::Input(format!(
                     "probe \"{}\": joint \"{}\" is a multibody joint, which reports no reaction; \
