@@ -237,7 +237,10 @@ fn a_folded_joint_refuses_a_reaction_probe() {
         match wheels {
             "bodies" => assert!(r.is_ok(), "{:?}", r.err()),
             _ => {
-                let e = r.err().expect("refused").to_string();
+                let Err(e) = r else {
+                    panic!("a joint_reaction probe on a folded joint ran")
+                };
+                let e = e.to_string();
                 assert!(
                     e.contains("probe \"r\"") && e.contains("\"spin\"") && e.contains("folded"),
                     "{e}"
