@@ -49,16 +49,16 @@ fn run_gyro(
 }
 
 /// A joint torque T on the wheel spins it up at T/I_s about the carrier, and the carrier the
-/// other way at T/I_c' (its inertia about the axis with the wheel's transverse share, 3 + 8
-/// kg m² plus the wheel's mass 0.3 m off the centre of mass is about x, not y): the relative
-/// rate after t is T t (1/I_s + 1/I_c). Both mappings, against the closed form, to 1e-9.
+/// other way at T/I_c (I_c = 3 kg m², the carrier's own about y: the wheel's mass 0.3 m along
+/// y adds nothing about y): the relative angle after t is ½ T t² (1/I_s + 1/I_c). Both
+/// mappings, against the closed form, to 1e-9.
 #[test]
 fn a_joint_torque_spins_a_folded_wheel_up_as_the_closed_form() {
     let dir = tempfile::tempdir().unwrap();
     gyro_files(dir.path());
     let extra = "[[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = { type = \"constant\", value = 40.0 }\n";
-    // the carrier's inertia about y with the wheel folded in: 3 + (8 across... ) — the wheel's
-    // own y inertia leaves with the spin, its mass sits on the y axis: no parallel-axis term
+    // the carrier's inertia about y: its own 3 kg m² (the wheel's y inertia is the spin, and
+    // its mass sits on the y axis: no parallel-axis term)
     let (t_end, tau, i_s, i_c) = (1.0, 40.0, 20.0, 3.0);
     for wheels in ["bodies", "folded"] {
         let rec = run_gyro(dir.path(), wheels, t_end, extra);
@@ -158,11 +158,8 @@ fn a_folded_wheel_precesses_like_a_gyroscope() {
             "{wheels}: yaw {} rad at {} s, precession {want}",
             yaw[n], t[n]
         );
-        assert!(
-            (yaw[n].abs() - want).abs() < 0.01 * want,
-            "{wheels}: {}",
-            yaw[n]
-        );
+        // dh/dt = τ: the spin axis +y turns towards +x, a negative yaw
+        assert!((yaw[n] + want).abs() < 0.01 * want, "{wheels}: {}", yaw[n]);
         yaw_end.push(yaw[n]);
     }
     assert!(
@@ -248,4 +245,27 @@ fn a_folded_joint_refuses_a_reaction_probe() {
             }
         }
     }
+}
+
+/// Only an axisymmetric wheel folds (its inertia less the spin is then the same at every
+/// angle): with unequal transverse inertias (11 and 12 kg m²) the wheel stays a Rapier body.
+#[test]
+fn an_unbalanced_wheel_stays_a_body() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let count = |urdf: &str| {
+        std::fs::write(dir.path().join("g2.urdf"), urdf).unwrap();
+        let text = "model = \"g2.urdf\"\n[run]\nduration_s = 0.01\n[solver]\nwheels = \"folded\"\n";
+        std::fs::write(dir.path().join("g2.toml"), text).unwrap();
+        let scene = Scene::load(&dir.path().join("g2.toml")).unwrap();
+        scene.build().unwrap().0.bodies.len()
+    };
+    let round = std::fs::read_to_string(dir.path().join("gyro.urdf")).unwrap();
+    let unbalanced = round.replace(
+        r#"ixx="11" ixy="0" ixz="0" iyy="20" iyz="0" izz="11""#,
+        r#"ixx="11" ixy="0" ixz="0" iyy="20" iyz="0" izz="12""#,
+    );
+    assert_ne!(round, unbalanced);
+    // world, carrier (+ the folded wheel) / world, carrier, wheel
+    assert_eq!((count(&round), count(&unbalanced)), (2, 3));
 }

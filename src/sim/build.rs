@@ -37,7 +37,7 @@ fn mass_props(model: &Model, link: usize, offset: &Pose) -> Option<MassPropertie
 
 /// Which joints carry a wheel that `wheels = "folded"` merges into its carrier: continuous
 /// joints whose child is a leaf link (no child joints, in no closure) with a tyre, an inertia
-/// and its centre of mass on the axis (within 1 µm), and on which no prescribed motion, servo,
+/// axisymmetric about the axis and its centre of mass on it (within 1 µm), and on which no prescribed motion, servo,
 /// joint coupling or commanded brake acts. Other joints stay as they are. (A commanded brake
 /// keeps its wheel a body: Rapier's solver locks it together with the carrier's joints; the
 /// folded wheel's lock, solved beside them, chatters on a light knuckle held by ball joints.)
@@ -70,7 +70,25 @@ fn foldable_wheels(
             let a = j.axis.normalize();
             let off_axis = (com - a * com.dot(&a)).norm();
             let (spin, _) = spin_inertia(model, c, &j.axis);
-            j.kind == JointKind::Continuous
+            // axisymmetric about the axis: I a = I_s a, equal transverse inertias (1e-6)
+            let ai = i.origin.rotation.inverse() * a;
+            let ia = i.inertia * ai;
+            let scale = i.inertia.norm().max(f64::MIN_POSITIVE);
+            let eig = i.inertia.symmetric_eigenvalues();
+            let mut others: Vec<f64> = eig.iter().copied().collect();
+            if let Some(k) = others
+                .iter()
+                .enumerate()
+                .min_by(|x, y| (x.1 - spin).abs().total_cmp(&(y.1 - spin).abs()))
+                .map(|(k, _)| k)
+            {
+                others.remove(k);
+            }
+            let axisymmetric = (ia - ai * spin).norm() < 1e-6 * scale
+                && others.len() == 2
+                && (others[0] - others[1]).abs() < 1e-6 * scale;
+            axisymmetric
+                && j.kind == JointKind::Continuous
                 && c != model.root
                 && off_axis < 1e-6
                 && spin > 0.0

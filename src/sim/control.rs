@@ -107,9 +107,16 @@ impl Simulation {
         let pose = self.link_pose(link);
         let com = super::convert::from_rapier(rb.center_of_mass());
         let x = (pose * nalgebra::Point3::from(*p)).coords;
-        let spin = self
-            .relative_spin(link)
-            .map_or(nalgebra::Vector3::zeros(), |(c, s)| s.cross(&(x - c)));
+        // a folded wheel's spin relative to the carrier, extrapolated alike
+        let spin = match self.fold_of_link[link] {
+            Some(k) => {
+                let f = &self.folded[k];
+                let (c, a) = f.centre_axis(&super::convert::pose_from_rapier(rb.position()));
+                let rel = a * (self.spin_at_forces(k, self.steps > 0) - w.dot(&a));
+                rel.cross(&(x - c))
+            }
+            None => nalgebra::Vector3::zeros(),
+        };
         v + w.cross(&(x - com)) + spin
     }
 

@@ -493,6 +493,10 @@ impl Simulation {
         max_force: f64,
     ) {
         use rapier3d_f64::prelude::{JointAxis, MotorModel};
+        if self.fold_of_joint[j].is_some() {
+            // (no Rapier joint: folding leaves out joints that servos and couplings drive)
+            return;
+        }
         let jt = &self.model.joints[j];
         let axis = if jt.kind == crate::model::JointKind::Prismatic {
             JointAxis::LinX
