@@ -35,91 +35,6 @@ fn mass_props(model: &Model, link: usize, offset: &Pose) -> Option<MassPropertie
     mass_props_with(model, link, offset, &i.inertia)
 }
 
-/// Which joints carry a wheel that `wheels = "folded"` merges into its carrier: continuous
-/// joints whose child is a leaf link (no child joints, in no closure) with a tyre, an inertia
-/// axisymmetric about the axis and its centre of mass on it (within 1 µm), and on which no prescribed motion, servo,
-/// joint coupling or commanded brake acts. Other joints stay as they are. (A commanded brake
-/// keeps its wheel a body: Rapier's solver locks it together with the carrier's joints; the
-/// folded wheel's lock, solved beside them, chatters on a light knuckle held by ball joints.)
-fn foldable_wheels(
-    model: &Model,
-    drivers: &[Driver],
-    servos: &[super::JointServo],
-    brakes: &[super::BrakeInput],
-) -> Vec<bool> {
-    use crate::model::ElementKind;
-    // joints whose brake a scene commands
-    let braked: Vec<usize> = brakes
-        .iter()
-        .flat_map(|b| b.elements.iter())
-        .filter_map(|&e| match model.elements.get(e).map(|s| &s.kind) {
-            Some(ElementKind::Brake { joint, .. }) => Some(*joint),
-            _ => None,
-        })
-        .collect();
-    model
-        .joints
-        .iter()
-        .enumerate()
-        .map(|(ji, j)| {
-            let c = j.child;
-            let Some(i) = model.links[c].inertial else {
-                return false;
-            };
-            let com = i.origin.translation.vector;
-            let a = j.axis.normalize();
-            let off_axis = (com - a * com.dot(&a)).norm();
-            let (spin, _) = spin_inertia(model, c, &j.axis);
-            // axisymmetric about the axis: I a = I_s a, equal transverse inertias (1e-6)
-            let ai = i.origin.rotation.inverse() * a;
-            let ia = i.inertia * ai;
-            let scale = i.inertia.norm().max(f64::MIN_POSITIVE);
-            let eig = i.inertia.symmetric_eigenvalues();
-            let mut others: Vec<f64> = eig.iter().copied().collect();
-            if let Some(k) = others
-                .iter()
-                .enumerate()
-                .min_by(|x, y| (x.1 - spin).abs().total_cmp(&(y.1 - spin).abs()))
-                .map(|(k, _)| k)
-            {
-                others.remove(k);
-            }
-            let axisymmetric = (ia - ai * spin).norm() < 1e-6 * scale
-                && others.len() == 2
-                && (others[0] - others[1]).abs() < 1e-6 * scale;
-            axisymmetric
-                && j.kind == JointKind::Continuous
-                && c != model.root
-                && off_axis < 1e-6
-                && spin > 0.0
-                && !model.joints.iter().any(|k| k.parent == c)
-                && !model.closures.iter().any(|k| k.body_a == c || k.body_b == c)
-                && model.elements.iter().any(|e| {
-                    matches!(e.kind, ElementKind::Tyre(_)) && (e.a.link == c || e.b.link == c)
-                })
-                && !model.elements.iter().any(|e| {
-                    matches!(e.kind, ElementKind::JointCoupling { input, output, .. } if input == ji || output == ji)
-                })
-                && !drivers.iter().any(|d| d.joint == ji)
-                && !servos.iter().any(|s| s.joint == ji)
-                && !braked.contains(&ji)
-        })
-        .collect()
-}
-
-/// A folded wheel's spin inertia aᵀ I a about its joint axis `axis` (the link frame) and its
-/// inertia less the spin, P I P with P = 1 − a aᵀ, in the inertial frame (both 0 without an
-/// inertial).
-fn spin_inertia(model: &Model, link: usize, axis: &Vector3<f64>) -> (f64, nalgebra::Matrix3<f64>) {
-    let Some(i) = model.links[link].inertial else {
-        return (0.0, nalgebra::Matrix3::zeros());
-    };
-    // the axis in the inertial frame
-    let a = i.origin.rotation.inverse() * axis.normalize();
-    let p = nalgebra::Matrix3::identity() - a * a.transpose();
-    ((a.transpose() * i.inertia * a)[0], p * i.inertia * p)
-}
-
 /// Mass properties of `link` at `offset` in its body with `inertia` (about the centre of mass,
 /// in the inertial frame) in place of its own.
 fn mass_props_with(
@@ -290,7 +205,7 @@ impl Simulation {
         }
         let world_poses = forward::link_poses(&model, &q);
         let fold = if settings.wheels == WheelMode::Folded {
-            foldable_wheels(&model, &drivers, &servos, &brakes)
+            super::wheel_spin::foldable_wheels(&model, &drivers, &servos, &brakes)
         } else {
             vec![false; model.joints.len()]
         };
@@ -312,22 +227,10 @@ impl Simulation {
                     link_body[l] = link_body[j.parent];
                     let base = link_offset[j.parent] * j.origin;
                     link_offset[l] = base * forward::joint_motion(j, &q[ji]);
-                    let (inertia, _) = spin_inertia(&model, l, &j.axis);
-                    folded.push(super::wheel_spin::FoldedWheel {
-                        joint: ji,
-                        link: l,
-                        base,
-                        axis: j.axis.normalize(),
-                        inertia,
-                        carrier_inertia: f64::INFINITY,
-                        carrier_tensor: nalgebra::Matrix3::zeros(),
-                        angle: q[ji][0],
-                        spin: 0.0,
-                        spin_prev: 0.0,
-                        rel_before: 0.0,
-                        torque: 0.0,
-                        brake_capacity: 0.0,
-                    });
+                    let (inertia, _) = super::wheel_spin::spin_inertia(&model, l, &j.axis);
+                    folded.push(super::wheel_spin::FoldedWheel::new(
+                        ji, l, base, j, inertia, q[ji][0],
+                    ));
                 }
                 _ => {
                     link_body[l] = heads.len();
@@ -350,8 +253,6 @@ impl Simulation {
         let mut bodies = Vec::with_capacity(heads.len());
         // each body's inertia about its centre of mass in its frame (folded wheels' carriers)
         let mut body_inertia = vec![nalgebra::Matrix3::<f64>::zeros(); heads.len()];
-        // and its mass and centre of mass (world, at the initial pose)
-        let mut body_mass = vec![(0.0, Vector3::zeros()); heads.len()];
         for (bi, &head) in heads.iter().enumerate() {
             let kind = if bi == link_body[model.root] {
                 if root_motion.is_some() {
@@ -376,7 +277,8 @@ impl Simulation {
             for l in (0..nl).filter(|&l| link_body[l] == bi) {
                 let props = match model.parent_joint(l) {
                     Some(ji) if fold[ji] => {
-                        let (_, transverse) = spin_inertia(&model, l, &model.joints[ji].axis);
+                        let (_, transverse) =
+                            super::wheel_spin::spin_inertia(&model, l, &model.joints[ji].axis);
                         mass_props_with(&model, l, &link_offset[l], &transverse)
                     }
                     _ => mass_props(&model, l, &link_offset[l]),
@@ -415,10 +317,6 @@ impl Simulation {
             if let Some(m) = mp {
                 let im = m.reconstruct_inertia_matrix();
                 body_inertia[bi] = nalgebra::Matrix3::from_fn(|r, c| im.col(c)[r]);
-                if kind == BodyKind::Dynamic {
-                    let com = world_poses[head] * nalgebra::Point3::from(from_rapier(m.local_com));
-                    body_mass[bi] = (m.mass(), com.coords);
-                }
                 builder = builder.additional_mass_properties(m);
             }
             let handle = rigid_bodies.insert(builder.build());
@@ -612,53 +510,7 @@ impl Simulation {
             }
         }
         sim.set_initial(initial, &q)?;
-        // Folded wheels: the carrier's rate about the axis plus the initial joint rate.
-        for k in 0..sim.folded.len() {
-            let f = &sim.folded[k];
-            let carrier = &sim.rigid_bodies[sim.bodies[sim.link_body[f.link]].handle];
-            let (_, a) = f.centre_axis(&pose_from_rapier(carrier.position()));
-            let omega = from_rapier(carrier.angvel()).dot(&a);
-            let qdot = initial
-                .iter()
-                .find(|i| i.joint == f.joint)
-                .map(|i| i.qdot)
-                .unwrap_or(0.0);
-            // What the brake's lock turns against: the dynamic bodies' inertia about the axis
-            // through their common centre of mass with every joint held (the carrier's own
-            // when it is the only one; a held carrier turns less, which the lock tolerates).
-            let bi = sim.link_body[f.link];
-            let carrier_inertia = if sim.bodies[bi].kind == BodyKind::Dynamic {
-                let aw = pose_from_rapier(carrier.position()).rotation * f.base.rotation * f.axis;
-                let mass: f64 = body_mass.iter().map(|b| b.0).sum();
-                let com = body_mass.iter().map(|b| b.1 * b.0).sum::<Vector3<f64>>() / mass;
-                sim.bodies
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, b)| b.kind == BodyKind::Dynamic)
-                    .map(|(k, b)| {
-                        let r = pose_from_rapier(sim.rigid_bodies[b.handle].position())
-                            .rotation
-                            .to_rotation_matrix();
-                        let iw = r.matrix() * body_inertia[k] * r.matrix().transpose();
-                        let d = body_mass[k].1 - com;
-                        let perp = d - aw * d.dot(&aw);
-                        (aw.transpose() * iw * aw)[0] + body_mass[k].0 * perp.norm_squared()
-                    })
-                    .sum::<f64>()
-            } else {
-                f64::INFINITY
-            };
-            let carrier_tensor = body_inertia[bi];
-            let f = &mut sim.folded[k];
-            f.spin = omega + qdot;
-            f.spin_prev = f.spin;
-            f.carrier_inertia = if carrier_inertia > 0.0 {
-                carrier_inertia
-            } else {
-                f64::INFINITY
-            };
-            f.carrier_tensor = carrier_tensor;
-        }
+        sim.start_folded_wheels(initial, &body_inertia);
         sim.apply_forces(0.0)?;
         Ok(sim)
     }

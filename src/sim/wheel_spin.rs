@@ -2,29 +2,30 @@
 //! instead of a Rapier body on a revolute joint.
 //!
 //! A wheel on a continuous joint whose only business is spinning (a leaf link carrying a tyre,
-//! its centre of mass on the axis, no servo, prescribed motion or coupling on the joint) is
-//! merged into its carrier's Rapier body with its mass and its inertia less the spin
-//! component, P I P with P = 1 − a aᵀ (a the spin axis). What the merged body lacks is the spin
-//! degree of freedom, integrated here with the same symplectic Euler step Rapier takes:
+//! axisymmetric with its centre of mass on the axis, no servo, prescribed motion, coupling or
+//! commanded brake on the joint; [`foldable_wheels`]) is merged into its carrier's Rapier body
+//! with its mass and its inertia less the spin component, P I P with P = 1 − a aᵀ (a the spin
+//! axis). What the merged body lacks is the spin degree of freedom, integrated here with the
+//! same symplectic Euler step Rapier takes:
 //!
-//! I_s ẇ = M_a + T_drive + T_brake,  q̇ = w − Ω·a (q by the trapezoid of the rates),
+//! I_s ẇ = M_a + T_drive,  q̇ = w − Ω·a (q by the trapezoid of the rates),
 //!
 //! with w the wheel's absolute rate about a, Ω the carrier's angular velocity, M_a the axial
 //! moment of every force on the wheel link (the tyre's F_x R and M_y) about the joint's origin,
 //! T_drive the joint torques (speed control, joint-torque inputs; their reactions on the
-//! carrier), and the brake's Coulomb torque |T_brake| ≤ T_cap opposing the relative rate,
-//! implicit: the wheel locks exactly when the step would reverse its relative rate. The
-//! carrier takes the rest of each wrench on the wheel, the brake's and drive's reactions and
+//! carrier). The carrier takes the rest of each wrench on the wheel, the drive's reactions and
 //! the gyroscopic moment −I_s w (Ω × a) of the spinning wheel (exact for an axisymmetric wheel:
-//! the spin separates from the carrier's motion). The wheel link's pose is the carrier's
-//! with the joint's rotation by q, so tyres, probes and recorded poses see a spinning wheel.
+//! the spin separates from the carrier's motion). The wheel link's pose is the carrier's with
+//! the joint's rotation by q, so tyres, probes and recorded poses see a spinning wheel. A
+//! commanded brake keeps its wheel a body: Rapier's solver locks it together with the carrier's
+//! joints.
 //!
 //! Each folded wheel removes a body and the five constraint rows of its revolute joint from
 //! Rapier's solver: the tractor-semitrailer's ten wheels are about a third of its joint
 //! rows (docs/vehicle.md, performance).
 
 use super::convert::to_rapier;
-use crate::model::{forward, Joint, Pose};
+use crate::model::{forward, Joint, Model, Pose};
 use nalgebra::Vector3;
 
 /// One folded wheel's spin state.
@@ -40,10 +41,6 @@ pub struct FoldedWheel {
     pub axis: Vector3<f64>,
     /// Spin inertia I_s about the axis, kg m².
     pub inertia: f64,
-    /// The inertia the wheel's brake turns against, kg m²: the dynamic bodies' about the axis
-    /// through their common centre of mass with the joints held (a free carrier's own;
-    /// infinite for a fixed carrier). The lock solves for both rates with it.
-    pub carrier_inertia: f64,
     /// The carrier body's inertia tensor about its centre of mass, in its frame, kg m² (zero
     /// for a fixed or kinematic carrier).
     pub carrier_tensor: nalgebra::Matrix3<f64>,
@@ -57,11 +54,34 @@ pub struct FoldedWheel {
     pub rel_before: f64,
     /// Axial torque accumulated for the coming step, N m.
     pub torque: f64,
-    /// The brake's torque capacity for the coming step, N m.
-    pub brake_capacity: f64,
 }
 
 impl FoldedWheel {
+    /// Wheel `link` on spin joint `joint` (index `ji`) at angle `angle`, the joint's frame at
+    /// `base` in the carrier body, spin inertia `inertia`; at rest until started.
+    pub fn new(
+        ji: usize,
+        link: usize,
+        base: Pose,
+        joint: &Joint,
+        inertia: f64,
+        angle: f64,
+    ) -> Self {
+        FoldedWheel {
+            joint: ji,
+            link,
+            base,
+            axis: joint.axis.normalize(),
+            inertia,
+            carrier_tensor: nalgebra::Matrix3::zeros(),
+            angle,
+            spin: 0.0,
+            spin_prev: 0.0,
+            rel_before: 0.0,
+            torque: 0.0,
+        }
+    }
+
     /// The joint's world origin and spin axis for the carrier body at `carrier`.
     pub fn centre_axis(&self, carrier: &Pose) -> (Vector3<f64>, Vector3<f64>) {
         let f = carrier * self.base;
@@ -107,29 +127,12 @@ impl FoldedWheel {
         self.base * forward::joint_motion(joint, &[self.angle])
     }
 
-    /// Advances the spin over `h` (s) with the accumulated torque and brake capacity, the
-    /// carrier's angular velocity component `omega_a` about the axis held; returns the brake
-    /// torque applied to the wheel (N m, about the axis; its reaction acts on the carrier).
-    pub fn advance(&mut self, omega_a: f64, h: f64) -> f64 {
-        let free = self.spin + h * self.torque / self.inertia;
-        let rel = free - omega_a;
-        let cap = self.brake_capacity.max(0.0);
-        // The brake torque T changes the relative rate by h T (1/I_s + 1/I_c) over the step
-        // (the carrier takes −T): it locks when that can cancel the relative rate. I_c is the
-        // assembly's with its joints held, at least what the carrier turns against: a freer
-        // carrier leaves a relative rate of the other sign, at most I_s/I_c of it, for the
-        // next step (a geometric decay where I_s < I_c, as for every vehicle's wheel).
-        let compliance = 1.0 / self.inertia + 1.0 / self.carrier_inertia;
-        let brake = if rel.abs() <= h * cap * compliance {
-            -rel / (h * compliance)
-        } else {
-            -rel.signum() * cap
-        };
-        let next = free + h * brake / self.inertia;
+    /// Advances the spin over `h` (s) under the accumulated torque (symplectic Euler), the
+    /// carrier turning at `omega_a` about the axis.
+    pub fn advance(&mut self, omega_a: f64, h: f64) {
         self.rel_before = self.spin - omega_a;
         self.spin_prev = self.spin;
-        self.spin = next;
-        brake
+        self.spin += h * self.torque / self.inertia;
     }
 
     /// Turns the wheel over the step `h` (s) just taken, the carrier now turning at `omega_a`
@@ -210,8 +213,8 @@ impl super::Simulation {
         }
     }
 
-    /// Advances every folded wheel's spin over `h` (s) and applies the brake's reaction and
-    /// the gyroscopic moment to the carrier; clears the accumulated torques.
+    /// Advances every folded wheel's spin over `h` (s) and applies the gyroscopic moment to
+    /// the carrier; clears the accumulated torques.
     pub(super) fn advance_spins(&mut self, h: f64) {
         use super::convert::{from_rapier, pose_from_rapier};
         for k in 0..self.folded.len() {
@@ -225,17 +228,45 @@ impl super::Simulation {
             let f = &mut self.folded[k];
             let (_, a) = f.centre_axis(&carrier);
             let gyro = f.gyroscopic_moment(&carrier, &omega, h);
-            let brake = f.advance(omega.dot(&a), h);
+            f.advance(omega.dot(&a), h);
             f.torque = 0.0;
-            f.brake_capacity = 0.0;
             if dynamic {
-                self.rigid_bodies[handle].add_torque(to_rapier(&(gyro - a * brake)), true);
+                self.rigid_bodies[handle].add_torque(to_rapier(&gyro), true);
             }
         }
     }
 }
 
 impl super::Simulation {
+    /// At the start: each folded wheel spins at its carrier's rate about the axis plus the
+    /// joint's initial rate, and knows its carrier's inertia (`body_inertia`, per body, about
+    /// its centre of mass in its frame) for the gyroscopic moment.
+    pub(super) fn start_folded_wheels(
+        &mut self,
+        initial: &[super::InitialJoint],
+        body_inertia: &[nalgebra::Matrix3<f64>],
+    ) {
+        use super::convert::{from_rapier, pose_from_rapier};
+        for k in 0..self.folded.len() {
+            let bi = self.link_body[self.folded[k].link];
+            let carrier = &self.rigid_bodies[self.bodies[bi].handle];
+            let f = &self.folded[k];
+            let (_, a) = f.centre_axis(&pose_from_rapier(carrier.position()));
+            let omega = from_rapier(carrier.angvel()).dot(&a);
+            let qdot = initial
+                .iter()
+                .find(|i| i.joint == f.joint)
+                .map_or(0.0, |i| i.qdot);
+            let dynamic = self.bodies[bi].kind == super::world::BodyKind::Dynamic;
+            let f = &mut self.folded[k];
+            f.spin = omega + qdot;
+            f.spin_prev = f.spin;
+            if dynamic {
+                f.carrier_tensor = body_inertia[bi];
+            }
+        }
+    }
+
     /// After Rapier's step of `h` (s): each folded wheel's angle from the carrier's new rate,
     /// and its link's pose in the carrier.
     pub(super) fn turn_folded_wheels(&mut self, h: f64) {
@@ -253,6 +284,96 @@ impl super::Simulation {
     }
 }
 
+/// Which joints carry a wheel that `wheels = "folded"` merges into its carrier: continuous
+/// joints whose child is a leaf link (no child joints, in no closure) with a tyre, an inertia
+/// axisymmetric about the axis and its centre of mass on it (within 1 µm), and on which no
+/// prescribed motion, servo,
+/// joint coupling or commanded brake acts. Other joints stay as they are. (A commanded brake
+/// keeps its wheel a body: Rapier's solver locks it together with the carrier's joints; a
+/// lock solved beside them chattered on a light knuckle held by ball joints.)
+pub(super) fn foldable_wheels(
+    model: &Model,
+    drivers: &[super::Driver],
+    servos: &[super::JointServo],
+    brakes: &[super::BrakeInput],
+) -> Vec<bool> {
+    use crate::model::ElementKind;
+    // joints whose brake a scene commands
+    let braked: Vec<usize> = brakes
+        .iter()
+        .flat_map(|b| b.elements.iter())
+        .filter_map(|&e| match model.elements.get(e).map(|s| &s.kind) {
+            Some(ElementKind::Brake { joint, .. }) => Some(*joint),
+            _ => None,
+        })
+        .collect();
+    model
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(ji, j)| {
+            let c = j.child;
+            let Some(i) = model.links[c].inertial else {
+                return false;
+            };
+            let com = i.origin.translation.vector;
+            let a = j.axis.normalize();
+            let off_axis = (com - a * com.dot(&a)).norm();
+            let (spin, _) = spin_inertia(model, c, &j.axis);
+            // axisymmetric about the axis: I a = I_s a, equal transverse inertias (1e-6)
+            let ai = i.origin.rotation.inverse() * a;
+            let ia = i.inertia * ai;
+            let scale = i.inertia.norm().max(f64::MIN_POSITIVE);
+            let eig = i.inertia.symmetric_eigenvalues();
+            let mut others: Vec<f64> = eig.iter().copied().collect();
+            if let Some(k) = others
+                .iter()
+                .enumerate()
+                .min_by(|x, y| (x.1 - spin).abs().total_cmp(&(y.1 - spin).abs()))
+                .map(|(k, _)| k)
+            {
+                others.remove(k);
+            }
+            let axisymmetric = (ia - ai * spin).norm() < 1e-6 * scale
+                && others.len() == 2
+                && (others[0] - others[1]).abs() < 1e-6 * scale;
+            axisymmetric
+                && j.kind == crate::model::JointKind::Continuous
+                && c != model.root
+                && off_axis < 1e-6
+                && spin > 0.0
+                && !model.joints.iter().any(|k| k.parent == c)
+                && !model.closures.iter().any(|k| k.body_a == c || k.body_b == c)
+                && model.elements.iter().any(|e| {
+                    matches!(e.kind, ElementKind::Tyre(_)) && (e.a.link == c || e.b.link == c)
+                })
+                && !model.elements.iter().any(|e| {
+                    matches!(e.kind, ElementKind::JointCoupling { input, output, .. } if input == ji || output == ji)
+                })
+                && !drivers.iter().any(|d| d.joint == ji)
+                && !servos.iter().any(|s| s.joint == ji)
+                && !braked.contains(&ji)
+        })
+        .collect()
+}
+
+/// A folded wheel's spin inertia aᵀ I a about its joint axis `axis` (the link frame) and its
+/// inertia less the spin, P I P with P = 1 − a aᵀ, in the inertial frame (both 0 without an
+/// inertial).
+pub(super) fn spin_inertia(
+    model: &Model,
+    link: usize,
+    axis: &Vector3<f64>,
+) -> (f64, nalgebra::Matrix3<f64>) {
+    let Some(i) = model.links[link].inertial else {
+        return (0.0, nalgebra::Matrix3::zeros());
+    };
+    // the axis in the inertial frame
+    let a = i.origin.rotation.inverse() * axis.normalize();
+    let p = nalgebra::Matrix3::identity() - a * a.transpose();
+    ((a.transpose() * i.inertia * a)[0], p * i.inertia * p)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -264,14 +385,12 @@ mod tests {
             base: Pose::identity(),
             axis: Vector3::y(),
             inertia: 20.0,
-            carrier_inertia: f64::INFINITY,
             carrier_tensor: nalgebra::Matrix3::zeros(),
             angle: 0.0,
             spin,
             spin_prev: spin,
             rel_before: 0.0,
             torque: 0.0,
-            brake_capacity: 0.0,
         }
     }
 
@@ -290,32 +409,5 @@ mod tests {
         assert!((w.spin - nf * t * h / 20.0).abs() < 1e-12, "{}", w.spin);
         let q = t * (h * nf).powi(2) / (2.0 * 20.0);
         assert!((w.angle - q).abs() < 1e-12, "{} vs {q}", w.angle);
-    }
-
-    /// A brake of capacity C decelerates a free wheel at C/I and holds it at the carrier's
-    /// rate once stopped, with exactly the torque that holds it (here against a drive torque
-    /// below the capacity): the relative rate is 0, not a chatter about it.
-    #[test]
-    fn a_brake_stops_the_wheel_and_holds_it() {
-        let mut w = wheel(10.0);
-        let (cap, h) = (2000.0, 1e-3);
-        // 10 rad/s at 100 rad/s² stops in 0.1 s
-        let mut steps = 0;
-        while w.spin - 0.5 > 0.0 && steps < 1000 {
-            w.brake_capacity = cap;
-            let b = w.advance(0.5, h);
-            if w.spin > 0.5 {
-                assert_eq!(b, -cap);
-            }
-            steps += 1;
-        }
-        assert!((95..=96).contains(&steps), "{steps}");
-        for _ in 0..100 {
-            w.brake_capacity = cap;
-            w.torque = 500.0;
-            let b = w.advance(0.5, h);
-            assert!((w.spin - 0.5).abs() < 1e-12, "{}", w.spin);
-            assert!((b + 500.0).abs() < 1e-9, "{b}");
-        }
     }
 }

@@ -238,7 +238,6 @@ impl Simulation {
         }
         for f in &mut self.folded {
             f.torque = 0.0;
-            f.brake_capacity = 0.0;
         }
         let extrapolate = dt > 0.0 && (self.steps > 0 || self.t > 0.0);
         // Body states for the elements. Rapier integrates with symplectic Euler, whose
@@ -432,9 +431,8 @@ impl Simulation {
                     let st = self.joint_state_at_forces(joint);
                     self.elements[i].evaluate_joints(st, (0.0, 0.0), dt);
                     let capacity = self.elements[i].outputs()[1];
-                    if let Some(k) = self.fold_of_joint[joint] {
-                        // Coulomb friction in the spin's own step (wheel_spin)
-                        self.folded[k].brake_capacity += capacity;
+                    if self.fold_of_joint[joint].is_some() {
+                        // (only an uncommanded brake's wheel folds: nothing to apply)
                         continue;
                     }
                     // A released brake that never acted adds no motor row to Rapier's solver.
