@@ -444,6 +444,16 @@ fn preview_on_iso_3888_1(
     f
 }
 
+/// All three gates passed, none hit, every cone line cleared by more than `m` metres.
+fn assert_clear_of_the_cones(f: &truckdyn::handling::lane_change::LaneChangeFigures, m: f64) {
+    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
+    assert!(
+        f.min_gate_clearance_m > m,
+        "least clearance {}",
+        f.min_gate_clearance_m
+    );
+}
+
 /// The preview driver (optimal preview control on MacAdam's internal model, a steering
 /// sequence over 1.5 s) takes the ISO 3888-1 track at 40 km/h with the IFS combination: it
 /// passes all three gates without touching a cone line (0.072 m least clearance, measured),
@@ -451,12 +461,7 @@ fn preview_on_iso_3888_1(
 #[test]
 fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
     let f = preview_on_iso_3888_1("scenes/iso3888_1_preview_ifs.toml", 40.0);
-    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
-    assert!(
-        f.min_gate_clearance_m > 0.065,
-        "least clearance {}",
-        f.min_gate_clearance_m
-    );
+    assert_clear_of_the_cones(&f, 0.065);
 }
 
 /// The same with the rigid front axle, whose steering linkage (steering box, pitman arm, drag
@@ -467,12 +472,7 @@ fn the_preview_driver_takes_iso_3888_1_at_40_kmh() {
 #[test]
 fn the_preview_driver_takes_iso_3888_1_at_40_kmh_with_the_rigid_axle() {
     let f = preview_on_iso_3888_1("scenes/iso3888_1_preview_rigid.toml", 40.0);
-    assert_eq!((f.gates_completed, f.gates_hit), (3, 0), "{f:?}");
-    assert!(
-        f.min_gate_clearance_m > 0.07,
-        "least clearance {}",
-        f.min_gate_clearance_m
-    );
+    assert_clear_of_the_cones(&f, 0.07);
 }
 
 /// The preview driver's yaw-rate gain grows as 1/G ~ 1/u: 20 km/h is the rigid axle's hardest
