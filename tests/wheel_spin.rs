@@ -103,7 +103,7 @@ fn a_joint_torque_spins_a_folded_wheel_up_as_the_closed_form() {
 /// C (1/I_s + 1/I_c) and holds it locked: w₀ = 10 rad/s, C = 100 N m stops it after
 /// w₀ / (C (1/20 + 1/3)) = 0.2609 s. A commanded brake keeps its wheel a Rapier body under
 /// `wheels = "folded"` (its lock is solved with the carrier's joints): the two records agree
-/// bit for bit, and follow the closed form.
+/// bit for bit, follow the closed form, and the wheel stays locked (0 relative rate measured).
 #[test]
 fn a_commanded_brake_keeps_its_wheel_a_body() {
     let dir = tempfile::tempdir().unwrap();
@@ -130,7 +130,7 @@ fn a_commanded_brake_keeps_its_wheel_a_body() {
     let after = t.iter().position(|&x| x >= stop + 0.02).unwrap();
     let creep = rel[after..].iter().fold(0.0f64, |m, x| m.max(x.abs()));
     println!("largest relative rate after the stop {creep:e} rad/s");
-    assert!(creep < 1e-3, "{creep}");
+    assert!(creep < 1e-9, "{creep}");
 }
 
 /// A gyroscope: the wheel spinning at w = 100 rad/s (I_s = 20 kg m²) and a constant torque
