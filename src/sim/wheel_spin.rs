@@ -198,18 +198,18 @@ impl super::Simulation {
         let axis = (self.link_pose(parent) * jt.origin).rotation * jt.axis;
         let zero = Vector3::zeros();
         match self.fold_of_joint[j] {
-            Some(k) => self.folded[k].torque += tau,
-            None => self.add_link_wrench(child, &zero, &zero, &(axis * tau)),
-        }
-        // (a folded wheel's parent is its carrier)
-        if self.fold_of_joint[j].is_some() {
-            let bi = self.link_body[parent];
-            let b = &self.bodies[bi];
-            if b.kind == super::world::BodyKind::Dynamic {
-                self.rigid_bodies[b.handle].add_torque(to_rapier(&(axis * -tau)), true);
+            // the child's share drives the spin; the parent is the wheel's carrier
+            Some(k) => {
+                self.folded[k].torque += tau;
+                let b = &self.bodies[self.link_body[parent]];
+                if b.kind == super::world::BodyKind::Dynamic {
+                    self.rigid_bodies[b.handle].add_torque(to_rapier(&(axis * -tau)), true);
+                }
             }
-        } else {
-            self.add_link_wrench(parent, &zero, &zero, &(axis * -tau));
+            None => {
+                self.add_link_wrench(child, &zero, &zero, &(axis * tau));
+                self.add_link_wrench(parent, &zero, &zero, &(axis * -tau));
+            }
         }
     }
 
