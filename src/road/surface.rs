@@ -26,7 +26,17 @@ pub trait Surface: Send + Sync + std::fmt::Debug {
             *z = self.height(px + s * hx, py + s * hy);
         }
     }
+    /// An upper bound (m) of the height on the line (px + s hx, py + s hy), `s0` ≤ s ≤ `s1`:
+    /// what lets the tandem cams skip the part of their contour that cannot reach the road
+    /// (their ends stand up to a cam height above it). The default, +∞, bounds nothing.
+    fn max_height_along(&self, _p: (f64, f64), _h: (f64, f64), _s0: f64, _s1: f64) -> f64 {
+        f64::INFINITY
+    }
 }
+
+/// Slack added to an upper bound of the height (m): it covers the rounding of the
+/// interpolation (a fraction may round to just above 1), far below any road feature.
+const BOUND_SLACK_M: f64 = 1e-9;
 
 /// A flat road at height `z`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,6 +52,9 @@ impl Surface for Flat {
     fn height_slope(&self, _x: f64, _y: f64) -> (f64, f64, f64) {
         (self.z, 0.0, 0.0)
     }
+    fn max_height_along(&self, _p: (f64, f64), _h: (f64, f64), _s0: f64, _s1: f64) -> f64 {
+        self.z
+    }
 }
 
 /// A profile laid along the world x axis: profile distance s = x − `x0`, the left track at
@@ -54,18 +67,26 @@ pub struct ProfileSurface {
     y_right: f64,
     /// 1/dx for uniformly sampled profiles (direct indexing), else 0.
     inv_dx: f64,
+    /// 1/(x[i+1] − x[i]) of each segment: the fraction along a segment is a product (the
+    /// tandem cams interpolate hundreds of times a step; a division costs several products).
+    inv_len: Vec<f64>,
+    /// 1/(y_left − y_right).
+    inv_width: f64,
 }
 
 impl ProfileSurface {
     /// The profile with its start at world x = `x0` and its tracks at `y_left` > `y_right`.
     pub fn new(profile: Profile, x0: f64, y_left: f64, y_right: f64) -> Self {
         let inv_dx = profile.uniform_dx().map(|d| 1.0 / d).unwrap_or(0.0);
+        let inv_len = profile.x.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect();
         ProfileSurface {
             profile,
             x0,
             y_left,
             y_right,
             inv_dx,
+            inv_len,
+            inv_width: 1.0 / (y_left - y_right),
         }
     }
 
@@ -105,7 +126,7 @@ impl ProfileSurface {
         } else {
             i
         };
-        (i, (s - x[i]) / (x[i + 1] - x[i]), true)
+        (i, (s - x[i]) * self.inv_len[i], true)
     }
 
     fn track(&self, k: usize, i: usize, f: f64, inside: bool) -> (f64, f64) {
@@ -115,7 +136,7 @@ impl ProfileSurface {
         }
         let (z0, z1) = (z[i], z[i + 1]);
         let slope = if inside {
-            (z1 - z0) / (self.profile.x[i + 1] - self.profile.x[i])
+            (z1 - z0) * self.inv_len[i]
         } else {
             0.0
         };
@@ -138,7 +159,7 @@ impl ProfileSurface {
             return zl;
         }
         let zr = at(&tracks[1]);
-        let u = (y - self.y_right) / (self.y_left - self.y_right);
+        let u = (y - self.y_right) * self.inv_width;
         if u <= 0.0 {
             zr
         } else if u >= 1.0 {
@@ -183,6 +204,38 @@ impl Surface for ProfileSurface {
         let zl = &tracks[0][..];
         let zr = tracks.get(1).map(|t| &t[..]);
         let (x_first, x_last) = (x[0], x[n - 1]);
+        let d_at = |k: usize| (px + (k as f64 - centre as f64) * step * hx) - self.x0;
+        let (d_0, d_end) = (d_at(0), d_at(out.len().saturating_sub(1)));
+        if let Some(zr) = zr.filter(|_| d_0.min(d_end) > x_first && d_0.max(d_end) < x_last) {
+            // Two tracks and the whole line inside the profile (the tyres' every step): the
+            // samples' distances are monotone in k, so every one lies inside and the walked
+            // segment i keeps x[i] ≤ d < x[i + 1] without range checks (the same segment and
+            // arithmetic as `height`, hence the same values).
+            let (mut i, _, _) = self.locate(d_0);
+            for (k, z) in out.iter_mut().enumerate() {
+                let s = (k as f64 - centre as f64) * step;
+                let (xw, yw) = (px + s * hx, py + s * hy);
+                let d = xw - self.x0;
+                while d >= x[i + 1] {
+                    i += 1;
+                }
+                while d < x[i] {
+                    i -= 1;
+                }
+                let f = (d - x[i]) * self.inv_len[i];
+                let a = zl[i] + f * (zl[i + 1] - zl[i]);
+                let b = zr[i] + f * (zr[i + 1] - zr[i]);
+                let u = (yw - self.y_right) * self.inv_width;
+                *z = if u <= 0.0 {
+                    b
+                } else if u >= 1.0 {
+                    a
+                } else {
+                    b + u * (a - b)
+                };
+            }
+            return;
+        }
         // The samples move monotonically along the profile: walk the segment index from the
         // last one instead of locating every sample (the same segment, hence the same value
         // as `height`, whose arithmetic this loop repeats).
@@ -210,13 +263,13 @@ impl Surface for ProfileSurface {
                 }
             };
             seg = Some(i);
-            let f = (d - x[i]) / (x[i + 1] - x[i]);
+            let f = (d - x[i]) * self.inv_len[i];
             let a = zl[i] + f * (zl[i + 1] - zl[i]);
             *z = match zr {
                 None => a,
                 Some(zr) => {
                     let b = zr[i] + f * (zr[i + 1] - zr[i]);
-                    let u = (yw - self.y_right) / (self.y_left - self.y_right);
+                    let u = (yw - self.y_right) * self.inv_width;
                     if u <= 0.0 {
                         b
                     } else if u >= 1.0 {
@@ -229,6 +282,29 @@ impl Surface for ProfileSurface {
         }
     }
 
+    fn max_height_along(&self, (px, _): (f64, f64), (hx, _): (f64, f64), s0: f64, s1: f64) -> f64 {
+        // The heights interpolate the samples linearly in x and between the tracks in y (and
+        // hold them beyond the ends), so none exceeds the highest sample of the segments the
+        // line's x range touches, on either track.
+        let tracks = &self.profile.tracks;
+        let n = self.profile.x.len();
+        if tracks.is_empty() || n == 0 {
+            return 0.0;
+        }
+        let (d0, d1) = (px + s0 * hx - self.x0, px + s1 * hx - self.x0);
+        if !(d0.is_finite() && d1.is_finite()) {
+            return f64::INFINITY;
+        }
+        let (i0, _, _) = self.locate(d0.min(d1));
+        let (i1, _, _) = self.locate(d0.max(d1));
+        let top = tracks
+            .iter()
+            .filter_map(|z| z.get(i0.min(z.len())..(i1 + 2).min(z.len())))
+            .flatten()
+            .fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+        top + BOUND_SLACK_M * (1.0 + top.abs())
+    }
+
     fn height_slope(&self, x: f64, y: f64) -> (f64, f64, f64) {
         if self.profile.tracks.is_empty() || self.profile.x.is_empty() {
             return (0.0, 0.0, 0.0);
@@ -239,14 +315,17 @@ impl Surface for ProfileSurface {
             return (zl, sl, 0.0);
         }
         let (zr, sr) = self.track(1, i, f, inside);
-        let w = self.y_left - self.y_right;
-        let u = (y - self.y_right) / w;
+        let u = (y - self.y_right) * self.inv_width;
         if u <= 0.0 {
             (zr, sr, 0.0)
         } else if u >= 1.0 {
             (zl, sl, 0.0)
         } else {
-            (zr + u * (zl - zr), sr + u * (sl - sr), (zl - zr) / w)
+            (
+                zr + u * (zl - zr),
+                sr + u * (sl - sr),
+                (zl - zr) * self.inv_width,
+            )
         }
     }
 }
@@ -300,6 +379,50 @@ mod tests {
                 assert_eq!(s.height(px, py), s.height_slope(px, py).0, "{px} {py}");
             }
         }
+    }
+
+    #[test]
+    fn the_bound_along_a_line_holds_every_height_on_it() {
+        // max_height_along bounds the height at 2000 points of each line, on both tracks,
+        // between them, across the profile's ends.
+        let x: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
+        let zl: Vec<f64> = x.iter().map(|v| (3.0 * v).sin() * 0.01).collect();
+        let zr: Vec<f64> = x.iter().map(|v| (2.0 * v).cos() * 0.02).collect();
+        let s = ProfileSurface::new(
+            Profile {
+                x,
+                tracks: vec![zl, zr],
+            },
+            -3.0,
+            1.0,
+            -1.0,
+        );
+        for (p, h, s0, s1) in [
+            ((-3.2, 0.2), (1.0, 0.0), 0.0, 0.8),
+            ((1.0, -0.5), (-0.6, 0.8), -0.3, 0.3),
+            ((6.9, 1.2), (0.995, 0.0998), -5.0, 0.01),
+            ((-5.0, 0.0), (1.0, 0.0), 0.0, 1.0),
+            ((8.0, 0.0), (1.0, 0.0), -0.1, 5.0),
+        ] {
+            let bound = s.max_height_along(p, h, s0, s1);
+            let top = (0..=2000)
+                .map(|k| {
+                    let t = s0 + (s1 - s0) * k as f64 / 2000.0;
+                    s.height(p.0 + t * h.0, p.1 + t * h.1)
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert!(
+                bound >= top && bound < top + 0.02,
+                "{p:?}: {bound} against {top}"
+            );
+        }
+        // Along a whole track the bound is its highest sample (with the slack).
+        let b = s.max_height_along((-3.0, -1.0), (1.0, 0.0), 0.0, 9.95);
+        assert!((b - 0.02).abs() < 1e-8, "{b}");
+        assert_eq!(
+            Flat { z: 0.3 }.max_height_along((0.0, 0.0), (1.0, 0.0), -1.0, 1.0),
+            0.3
+        );
     }
 
     #[test]

@@ -69,20 +69,85 @@ impl Cams {
 
     /// (effective height w, slope tan β along `h`) of the road line through `p` along the
     /// horizontal unit vector `h`.
+    ///
+    /// Each cam's bottom is the highest of z_k + offset over its samples. The road under a
+    /// cam's centre (offset 0) is a lower bound of it, and a point whose offset plus the
+    /// road's upper bound over the window ([`Surface::max_height_along`]) stays below that
+    /// cannot be the highest: only the cams' reach (±8 cm of the 1 m cams on a class-C road)
+    /// is sampled. The skipped points cannot change the maximum, so the result is that of
+    /// all the samples.
     fn effective(&mut self, road: &dyn Surface, p: &Vector3<f64>, h: &Vector3<f64>) -> (f64, f64) {
         let n = self.half + self.m;
-        road.heights_along((p.x, p.y), (h.x, h.y), n, self.delta, &mut self.z);
-        let cam = |centre: usize, z: &[f64]| -> f64 {
-            self.offsets
-                .iter()
-                .enumerate()
-                .map(|(j, o)| z[centre + j - self.half] + o)
-                .fold(f64::NEG_INFINITY, f64::max)
+        let (pp, hh) = ((p.x, p.y), (h.x, h.y));
+        // s of sample k, as heights_along computes it
+        let s_of = |k: usize| (k as f64 - n as f64) * self.delta;
+        let top = road.max_height_along(pp, hh, s_of(0), s_of(2 * n));
+        let reach = |centre: usize| -> usize {
+            if !top.is_finite() {
+                return self.half;
+            }
+            let s = s_of(centre);
+            let floor = road.height(p.x + s * h.x, p.y + s * h.y);
+            // offsets fall from the centre outwards
+            (0..=self.half)
+                .rev()
+                .find(|&j| self.offsets[self.half + j] + top >= floor)
+                .unwrap_or(0)
         };
-        let rear = cam(n - self.m, &self.z);
-        let front = cam(n + self.m, &self.z);
+        let (jr, jf) = (reach(n - self.m), reach(n + self.m));
+        let (lo, hi) = (n - self.m - jr, n + self.m + jf);
+        road.heights_along(pp, hh, n - lo, self.delta, &mut self.z[lo..=hi]);
+        let cam = |centre: usize, j: usize| {
+            highest(
+                &self.z[centre - j..=centre + j],
+                &self.offsets[self.half - j..=self.half + j],
+            )
+        };
+        let rear = cam(n - self.m, jr);
+        let front = cam(n + self.m, jf);
         (0.5 * (front + rear), (front - rear) / self.separation())
     }
+
+    /// [`Cams::effective`] from every sample of both cams (what the bounded one must equal).
+    #[cfg(test)]
+    fn effective_full(
+        &mut self,
+        road: &dyn Surface,
+        p: &Vector3<f64>,
+        h: &Vector3<f64>,
+    ) -> (f64, f64) {
+        let n = self.half + self.m;
+        road.heights_along((p.x, p.y), (h.x, h.y), n, self.delta, &mut self.z);
+        let w = self.offsets.len();
+        let rear = highest(&self.z[n - self.m - self.half..][..w], &self.offsets);
+        let front = highest(&self.z[n + self.m - self.half..][..w], &self.offsets);
+        (0.5 * (front + rear), (front - rear) / self.separation())
+    }
+}
+
+/// The cam's bottom: max over j of `z[j] + offsets[j]` (−∞ for none; NaN terms skipped, as
+/// `f64::max` does). Four running maxima, so that the loop vectorises; the maximum does not
+/// depend on the order, so the value is that of the plain fold.
+fn highest(z: &[f64], offsets: &[f64]) -> f64 {
+    let mut acc = [f64::NEG_INFINITY; 4];
+    let zc = z.chunks_exact(4);
+    let oc = offsets.chunks_exact(4);
+    let tail = zc.remainder().iter().zip(oc.remainder());
+    for (zq, oq) in zc.zip(oc) {
+        for k in 0..4 {
+            let v = zq[k] + oq[k];
+            if v > acc[k] {
+                acc[k] = v;
+            }
+        }
+    }
+    for (z, o) in tail {
+        let v = z + o;
+        if v > acc[0] {
+            acc[0] = v;
+        }
+    }
+    acc.into_iter().fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// The contact of one tyre with the road.
@@ -183,6 +248,91 @@ mod tests {
         let a = Vector3::new(0.0, g.cos(), g.sin());
         let k = locate(&road, ContactModel::Point, None, 0.1, &w, &a).unwrap();
         assert!((k.radius - 0.5 / g.cos()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn highest_is_the_plain_fold() {
+        // Every length from 0 to 13 (the remainder path), NaNs skipped as f64::max skips them.
+        for n in 0..14 {
+            let z: Vec<f64> = (0..n)
+                .map(|j| ((j * 7919) % 13) as f64 * 0.37 - 2.0)
+                .collect();
+            let o: Vec<f64> = (0..n).map(|j| -((j * 31) % 5) as f64 * 0.11).collect();
+            let plain = z
+                .iter()
+                .zip(&o)
+                .map(|(z, o)| z + o)
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert_eq!(highest(&z, &o), plain, "{n}");
+            if n > 2 {
+                let mut zn = z.clone();
+                zn[1] = f64::NAN;
+                let plain = zn
+                    .iter()
+                    .zip(&o)
+                    .map(|(z, o)| z + o)
+                    .fold(f64::NEG_INFINITY, f64::max);
+                assert_eq!(highest(&zn, &o), plain, "{n} with NaN");
+            }
+        }
+    }
+
+    #[test]
+    fn bounded_cams_equal_the_full_ones() {
+        // The cams sampled only within their reach give bit for bit the cams sampled
+        // everywhere: on a class-C-like two-track road, on a 100 mm bump and a 50 mm step
+        // (where the reach grows), heading forwards, backwards and at an angle, and beyond
+        // the profile's ends.
+        let x: Vec<f64> = (0..400).map(|i| i as f64 * 0.05).collect();
+        let rough = |v: f64, k: f64| 0.008 * (k * v).sin() + 0.003 * (7.3 * k * v).cos();
+        let mut zl: Vec<f64> = x.iter().map(|&v| rough(v, 1.0)).collect();
+        let zr: Vec<f64> = x.iter().map(|&v| rough(v, 1.3)).collect();
+        for (i, z) in zl.iter_mut().enumerate() {
+            if (200..210).contains(&i) {
+                *z += 0.1;
+            }
+            if i >= 300 {
+                *z += 0.05;
+            }
+        }
+        let road = ProfileSurface::new(
+            Profile {
+                x,
+                tracks: vec![zl, zr],
+            },
+            -2.0,
+            1.0,
+            -1.0,
+        );
+        let mut cams = Cams::new(0.5, 0.5, 1.8, 0.2, 0.01);
+        let (mut narrow, mut wide) = (0, 0);
+        for k in 0..2200 {
+            let xw = -3.0 + k as f64 * 0.0107;
+            for (h, y) in [
+                (Vector3::x(), 0.9),
+                (-Vector3::x(), -0.3),
+                (Vector3::new(0.96, 0.28, 0.0), 0.1),
+            ] {
+                let w = Vector3::new(xw, y, 0.5);
+                let full = cams.effective_full(&road, &w, &h);
+                cams.z.fill(f64::NAN);
+                let bounded = cams.effective(&road, &w, &h);
+                assert_eq!(full, bounded, "x = {xw}, heading {h:?}");
+                // How many of the 2 × 60 + 1 samples were taken: about a third on the rough
+                // road, more on the bump and the step.
+                let taken = cams.z.iter().filter(|z| z.is_finite()).count();
+                if taken < 45 {
+                    narrow += 1;
+                } else if taken > 65 {
+                    wide += 1;
+                }
+            }
+        }
+        assert_eq!(cams.z.len(), 121);
+        assert!(
+            narrow > 3000 && wide > 100,
+            "{narrow} narrow, {wide} wide windows"
+        );
     }
 
     #[test]
