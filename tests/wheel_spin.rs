@@ -269,3 +269,97 @@ fn an_unbalanced_wheel_stays_a_body() {
     // world, carrier (+ the folded wheel) / world, carrier, wheel
     assert_eq!((count(&round), count(&unbalanced)), (2, 3));
 }
+
+/// A joint the scene names in `solver.impulse_joints` stays in Rapier: the wheel on it is a
+/// body even under `wheels = "folded"`.
+#[test]
+fn a_joint_named_as_an_impulse_joint_keeps_its_wheel_a_body() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let count = |solver: &str| {
+        let text = format!(
+            "model = \"gyro.urdf\"\n[run]\nduration_s = 0.01\n[solver]\nwheels = \"folded\"\n{solver}"
+        );
+        std::fs::write(dir.path().join("g3.toml"), text).unwrap();
+        let scene = Scene::load(&dir.path().join("g3.toml")).unwrap();
+        scene.build().unwrap().0.bodies.len()
+    };
+    // world, carrier (+ the folded wheel) / world, carrier, wheel
+    assert_eq!((count(""), count("impulse_joints = [\"spin\"]\n")), (2, 3));
+}
+
+/// `link_pose_at_forces` of a folded wheel's link is its pose when the forces were evaluated,
+/// the start of the step (what a transmitted-force probe needs): after each step it equals the
+/// pose before the step, though the wheel turns (0.4 mrad a step by 0.2 s under a 40 N m
+/// torque).
+#[test]
+fn a_folded_wheel_link_pose_at_forces_is_the_pose_at_the_start_of_the_step() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let text = "model = \"gyro.urdf\"\n[run]\nduration_s = 1.0\n\
+                [solver]\ngravity_m_s2 = [0.0, 0.0, 0.0]\njoints = \"impulse\"\nwheels = \"folded\"\n\
+                [[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = { type = \"constant\", value = 40.0 }\n";
+    std::fs::write(dir.path().join("p.toml"), text).unwrap();
+    let scene = Scene::load(&dir.path().join("p.toml")).unwrap();
+    let (mut sim, _) = scene.build().unwrap();
+    let wheel = sim.model.link_index("wheel").unwrap();
+    let mut turned = 0.0f64;
+    for _ in 0..200 {
+        let before = sim.link_pose(wheel);
+        sim.step().unwrap();
+        let at_forces = sim.link_pose_at_forces(wheel);
+        assert!(
+            (at_forces.rotation.angle_to(&before.rotation)) < 1e-12
+                && (at_forces.translation.vector - before.translation.vector).norm() < 1e-12,
+            "at t = {}",
+            sim.time()
+        );
+        turned = turned.max(sim.link_pose(wheel).rotation.angle_to(&before.rotation));
+    }
+    assert!(turned > 3e-4, "the wheel turned {turned} rad a step");
+}
+
+/// A wheel folded into a fixed carrier (no dynamic body) keeps its energies: the kinetic
+/// energy ½ I_s w² and the potential energy m g z of the wheel as a body, 1e-9 relative after
+/// a 40 N m spin-up for 0.5 s.
+#[test]
+fn a_wheel_folded_into_a_fixed_carrier_keeps_its_energies() {
+    let dir = tempfile::tempdir().unwrap();
+    gyro_files(dir.path());
+    let urdf = std::fs::read_to_string(dir.path().join("gyro.urdf"))
+        .unwrap()
+        .replace(
+            r#"<joint name="free" type="floating">"#,
+            r#"<joint name="free" type="fixed">"#,
+        );
+    assert!(urdf.contains(r#"type="fixed""#));
+    std::fs::write(dir.path().join("fixed.urdf"), urdf).unwrap();
+    let energies = |wheels: &str| {
+        let text = format!(
+            "model = \"fixed.urdf\"\n[run]\nduration_s = 0.5\n\
+             [solver]\njoints = \"impulse\"\nwheels = \"{wheels}\"\n\
+             [[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = {{ type = \"constant\", value = 40.0 }}\n"
+        );
+        std::fs::write(dir.path().join(format!("e_{wheels}.toml")), text).unwrap();
+        let scene = Scene::load(&dir.path().join(format!("e_{wheels}.toml"))).unwrap();
+        let (mut sim, _) = scene.build().unwrap();
+        for _ in 0..500 {
+            sim.step().unwrap();
+        }
+        (
+            sim.bodies.len(),
+            sim.kinetic_energy(),
+            sim.potential_energy(),
+        )
+    };
+    let (nb, kb, pb) = energies("bodies");
+    let (nf, kf, pf) = energies("folded");
+    println!("bodies {nb}: {kb} J, {pb} J; folded {nf}: {kf} J, {pf} J");
+    // the world with the carrier / the wheel besides
+    assert_eq!((nf, nb), (1, 2));
+    // w = T t / I_s = 1 rad/s: ½ I_s w² = 10 J; −m g·z = 30 × 9.81 × 5 = 1471.5 J
+    assert!((kb - 10.0).abs() < 1e-6 * 10.0, "{kb}");
+    assert!((kf - kb).abs() < 1e-9 * kb, "{kf} vs {kb}");
+    assert!((pb - 30.0 * 9.81 * 5.0).abs() < 1e-9 * pb, "{pb}");
+    assert!((pf - pb).abs() < 1e-9 * pb, "{pf} vs {pb}");
+}

@@ -11,13 +11,14 @@ pub trait Surface: Send + Sync + std::fmt::Debug {
     /// Height and slopes (z, ∂z/∂x, ∂z/∂y) at (x, y).
     fn height_slope(&self, x: f64, y: f64) -> (f64, f64, f64);
     /// Heights along a line: `out[k]` = the height at (px + s hx, py + s hy) with
-    /// s = (k − `centre`) · `step` (what the tandem cams sample every step). The default calls
+    /// s = (k − `centre`) · `step` (what the tandem cams sample every step; `centre` may lie
+    /// outside the slice). The default calls
     /// [`Surface::height`] at each point; surfaces may walk the line faster, with the same values.
     fn heights_along(
         &self,
         (px, py): (f64, f64),
         (hx, hy): (f64, f64),
-        centre: usize,
+        centre: isize,
         step: f64,
         out: &mut [f64],
     ) {
@@ -185,7 +186,7 @@ impl Surface for ProfileSurface {
         &self,
         (px, py): (f64, f64),
         (hx, hy): (f64, f64),
-        centre: usize,
+        centre: isize,
         step: f64,
         out: &mut [f64],
     ) {
@@ -447,6 +448,13 @@ mod tests {
                 ((2.0, 0.0), (0.0, 1.0)),
             ] {
                 s.heights_along(p, h, 65, 0.0123, &mut out);
+                let mut tail = vec![0.0; 40];
+                s.heights_along(p, h, -20, 0.0123, &mut tail);
+                assert_eq!(
+                    &tail[..],
+                    &out[85..125],
+                    "{p:?} {h:?}: a slice after its centre"
+                );
                 for (k, z) in out.iter().enumerate() {
                     let d = (k as f64 - 65.0) * 0.0123;
                     assert_eq!(

@@ -205,7 +205,13 @@ impl Simulation {
         }
         let world_poses = forward::link_poses(&model, &q);
         let fold = if settings.wheels == WheelMode::Folded {
-            super::wheel_spin::foldable_wheels(&model, &drivers, &servos, &brakes)
+            super::wheel_spin::foldable_wheels(
+                &model,
+                &drivers,
+                &servos,
+                &brakes,
+                &settings.impulse_joints,
+            )
         } else {
             vec![false; model.joints.len()]
         };

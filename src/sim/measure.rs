@@ -119,7 +119,14 @@ impl Simulation {
     /// sub-step; the current pose before the first step).
     pub fn link_pose_at_forces(&self, link: usize) -> crate::model::Pose {
         match self.snap.get(self.link_body[link]) {
-            Some(b) => b.pose * self.link_offset[link],
+            Some(b) => {
+                // a folded wheel has turned since: its offset of that time
+                let offset = match self.fold_of_link.get(link).copied().flatten() {
+                    Some(k) => &self.folded[k].offset_at_forces,
+                    None => &self.link_offset[link],
+                };
+                b.pose * offset
+            }
             None => self.link_pose(link),
         }
     }
@@ -205,26 +212,41 @@ impl Simulation {
         self.elements.iter().map(|e| e.potential_energy()).sum()
     }
 
-    /// Kinetic energy of all dynamic bodies (with the folded wheels' spin), J.
+    /// Kinetic energy of all dynamic bodies and of the folded wheels, J: a wheel folded into
+    /// a dynamic carrier adds its spin's ½ I_s w² (its mass and the rest of its inertia move
+    /// with the carrier's body); one on a fixed or kinematic carrier, a dynamic body when not
+    /// folded, adds all of its own, ½ m v² + ½ ωᵀ I ω at its centre of mass.
     pub fn kinetic_energy(&self) -> f64 {
+        let folded = |f: &super::wheel_spin::FoldedWheel| {
+            if self.bodies[self.link_body[f.link]].kind == BodyKind::Dynamic {
+                return 0.5 * f.inertia * f.spin * f.spin;
+            }
+            let Some(i) = self.model.links[f.link].inertial else {
+                return 0.0;
+            };
+            let (_, v) = self.point_state(f.link, &Point3::from(i.origin.translation.vector));
+            let w = self.link_angvel(f.link);
+            let r = (self.link_pose(f.link) * i.origin).rotation;
+            let inertia = r.to_rotation_matrix() * i.inertia * r.to_rotation_matrix().transpose();
+            0.5 * i.mass * v.norm_squared() + 0.5 * w.dot(&(inertia * w))
+        };
         self.bodies
             .iter()
             .filter(|b| b.kind == BodyKind::Dynamic)
             .map(|b| self.rigid_bodies[b.handle].kinetic_energy())
             .sum::<f64>()
-            + self
-                .folded
-                .iter()
-                .filter(|f| self.bodies[self.link_body[f.link]].kind == BodyKind::Dynamic)
-                .map(|f| 0.5 * f.inertia * f.spin * f.spin)
-                .sum::<f64>()
+            + self.folded.iter().map(folded).sum::<f64>()
     }
 
-    /// Gravitational potential energy of the dynamic links relative to the world origin, J.
+    /// Gravitational potential energy of the dynamic links (and of the folded wheels, which
+    /// are dynamic bodies when not folded) relative to the world origin, J.
     pub fn potential_energy(&self) -> f64 {
         let g = Vector3::from(self.settings.gravity);
         (0..self.model.links.len())
-            .filter(|&l| self.bodies[self.link_body[l]].kind == BodyKind::Dynamic)
+            .filter(|&l| {
+                self.bodies[self.link_body[l]].kind == BodyKind::Dynamic
+                    || self.fold_of_link.get(l).copied().flatten().is_some()
+            })
             .filter_map(|l| {
                 let i = self.model.links[l].inertial?;
                 let com = (self.link_pose(l) * i.origin).translation.vector;

@@ -54,6 +54,10 @@ pub struct FoldedWheel {
     pub rel_before: f64,
     /// Axial torque accumulated for the coming step, N m.
     pub torque: f64,
+    /// The wheel link's pose in the carrier when the forces were last evaluated (before the
+    /// last step's turn): what [`Simulation::link_pose_at_forces`] combines with the carrier's
+    /// pose of that time.
+    pub offset_at_forces: Pose,
 }
 
 impl FoldedWheel {
@@ -78,6 +82,7 @@ impl FoldedWheel {
             spin: 0.0,
             spin_prev: 0.0,
             rel_before: 0.0,
+            offset_at_forces: base * forward::joint_motion(joint, &[angle]),
             torque: 0.0,
         }
     }
@@ -277,6 +282,7 @@ impl super::Simulation {
             let (_, a) = f.centre_axis(&pose_from_rapier(rb.position()));
             let omega_a = from_rapier(rb.angvel()).dot(&a);
             let f = &mut self.folded[k];
+            f.offset_at_forces = self.link_offset[f.link];
             f.turn(omega_a, h);
             let offset = f.link_offset(&self.model.joints[f.joint]);
             self.link_offset[f.link] = offset;
@@ -288,7 +294,9 @@ impl super::Simulation {
 /// joints whose child is a leaf link (no child joints, in no closure) with a tyre, an inertia
 /// axisymmetric about the axis and its centre of mass on it (within 1 µm), and on which no
 /// prescribed motion, servo,
-/// joint coupling or commanded brake acts. Other joints stay as they are. (A commanded brake
+/// joint coupling or commanded brake acts, and which the scene does not name in
+/// `solver.impulse_joints` (a joint asked for in Rapier stays there). Other joints stay as
+/// they are. (A commanded brake
 /// keeps its wheel a body: Rapier's solver locks it together with the carrier's joints; a
 /// lock solved beside them chattered on a light knuckle held by ball joints.)
 pub(super) fn foldable_wheels(
@@ -296,6 +304,7 @@ pub(super) fn foldable_wheels(
     drivers: &[super::Driver],
     servos: &[super::JointServo],
     brakes: &[super::BrakeInput],
+    impulse_joints: &[String],
 ) -> Vec<bool> {
     use crate::model::ElementKind;
     // joints whose brake a scene commands
@@ -353,6 +362,7 @@ pub(super) fn foldable_wheels(
                 && !drivers.iter().any(|d| d.joint == ji)
                 && !servos.iter().any(|s| s.joint == ji)
                 && !braked.contains(&ji)
+                && !impulse_joints.iter().any(|n| n == &j.name)
         })
         .collect()
 }
@@ -391,6 +401,7 @@ mod tests {
             spin_prev: spin,
             rel_before: 0.0,
             torque: 0.0,
+            offset_at_forces: Pose::identity(),
         }
     }
 

@@ -95,8 +95,28 @@ impl Cams {
                 .unwrap_or(0)
         };
         let (jr, jf) = (reach(n - self.m), reach(n + self.m));
-        let (lo, hi) = (n - self.m - jr, n + self.m + jf);
-        road.heights_along(pp, hh, n - lo, self.delta, &mut self.z[lo..=hi]);
+        let (rear_end, front_start) = (n - self.m + jr, n + self.m - jf);
+        if rear_end + 1 < front_start {
+            // the two reaches apart (a flat or smooth road): the gap is not sampled
+            for (lo, hi) in [(n - self.m - jr, rear_end), (front_start, n + self.m + jf)] {
+                road.heights_along(
+                    pp,
+                    hh,
+                    n as isize - lo as isize,
+                    self.delta,
+                    &mut self.z[lo..=hi],
+                );
+            }
+        } else {
+            let (lo, hi) = (n - self.m - jr, n + self.m + jf);
+            road.heights_along(
+                pp,
+                hh,
+                n as isize - lo as isize,
+                self.delta,
+                &mut self.z[lo..=hi],
+            );
+        }
         let cam = |centre: usize, j: usize| {
             highest(
                 &self.z[centre - j..=centre + j],
@@ -117,7 +137,7 @@ impl Cams {
         h: &Vector3<f64>,
     ) -> (f64, f64) {
         let n = self.half + self.m;
-        road.heights_along((p.x, p.y), (h.x, h.y), n, self.delta, &mut self.z);
+        road.heights_along((p.x, p.y), (h.x, h.y), n as isize, self.delta, &mut self.z);
         let w = self.offsets.len();
         let rear = highest(&self.z[n - self.m - self.half..][..w], &self.offsets);
         let front = highest(&self.z[n + self.m - self.half..][..w], &self.offsets);
@@ -243,6 +263,11 @@ mod tests {
             assert!((k.radius - 0.5).abs() < 1e-12, "{m:?}");
             assert!((k.point - Vector3::new(3.0, 1.0, 0.1)).norm() < 1e-12);
         }
+        // On a flat road each cam reaches its centre only: two of the 2 × 30 + 1 samples.
+        cams.z.fill(f64::NAN);
+        locate(&road, ContactModel::TandemCam, Some(&mut cams), 0.1, &w, &a).unwrap();
+        assert_eq!(cams.z.len(), 61);
+        assert_eq!(cams.z.iter().filter(|z| z.is_finite()).count(), 2);
         // A cambered wheel meets the road along its own plane.
         let g: f64 = 0.1;
         let a = Vector3::new(0.0, g.cos(), g.sin());
