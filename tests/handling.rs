@@ -193,8 +193,9 @@ fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
 
 /// The sweep's frequency response against a sine dwell (another method: a steady 0.2 Hz
 /// steering sine, five whole periods after 15 s, one DFT bin) on the tractor-semitrailer with
-/// the IFS at 80 km/h: the yaw-rate gain within 1 % (0.73 % measured) and the time delay
-/// within 8 ms (6.9 ms; with the IFS geometry before issue 18, 0.27 % and 2.6 ms).
+/// the IFS at 80 km/h: the yaw-rate gain within 1 % (0.74 % measured) and the time delay
+/// within 8 ms (6.9 ms; with the IFS geometry before issue 18, 0.27 % and 2.6 ms). The scene
+/// folds its wheels (0.73 % and 6.9 ms with wheel bodies).
 #[test]
 fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
     let scene = Scene::load(&common::repo("scenes/handling_ifs.toml")).unwrap();
@@ -269,13 +270,13 @@ fn the_sweep_agrees_with_a_sine_dwell_at_0_2_hz() {
     // docs/handling.md's IFS column (delay at 0.2 Hz, largest delay, peak gain) stays true.
     let f = &frf.figures;
     assert!(
-        (f.delay_at_0_2_hz_s - 0.0859).abs() < 5e-4,
+        (f.delay_at_0_2_hz_s - 0.0885).abs() < 5e-4,
         "{}",
         f.delay_at_0_2_hz_s
     );
-    assert!((f.max_delay_s - 0.2094).abs() < 5e-4, "{}", f.max_delay_s);
+    assert!((f.max_delay_s - 0.2108).abs() < 5e-4, "{}", f.max_delay_s);
     assert!(
-        (f.peak_gain / 0.28130 - 1.0).abs() < 1e-3,
+        (f.peak_gain / 0.28235 - 1.0).abs() < 1e-3,
         "{}",
         f.peak_gain
     );
