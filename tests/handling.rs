@@ -151,13 +151,14 @@ fn the_anti_roll_bar_couples_roll_and_leaves_bounce() {
 /// Constant-speed ramp steer of the solo tractor with the rigid front axle at 60 km/h, fitted up
 /// to 1 m/s²: each axle's cornering compliance (its mean slip angle per lateral acceleration)
 /// against the linear bicycle model built from the same model (static loads by the lever rule,
-/// the .tir's cornering stiffness and pneumatic trail at those loads): within 4 % (front +2.9 %,
-/// rear −2.0 % measured; the multibody also has load transfer, camber from roll, the yaw
+/// the .tir's cornering stiffness and pneumatic trail at those loads, the twin tyres' scrub
+/// from their slip stiffness): within 3 % (front +2.2 %, rear −1.6 % measured; without the
+/// scrub +2.9 % and −2.0 %; the multibody also has load transfer, camber from roll, the yaw
 /// moments of the rolling resistance under load transfer, which the bicycle lacks). The
 /// understeer gradient itself, the difference of the two compliances (10.7 − 9.5 deg/g), is
-/// 1.2 deg/g against the bicycle's 0.77: docs/handling.md explains why no 5 % bound on it can
-/// hold for a nearly neutral truck; here it must at least be understeer and below the front
-/// compliance.
+/// 1.23 deg/g against the bicycle's 0.88 (0.77 without the scrub): docs/handling.md explains
+/// why no 5 % bound on it can hold for a nearly neutral truck; here it must at least be
+/// understeer and below the front compliance.
 #[test]
 fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
     let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
@@ -173,22 +174,74 @@ fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
     println!("{}", serde_json::to_string_pretty(&u).unwrap());
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
     assert!(
-        rel(u.front_compliance_deg_g, u.bicycle_front_compliance_deg_g) < 0.04,
+        rel(
+            u.front_compliance_deg_g,
+            u.bicycle_scrub_front_compliance_deg_g
+        ) < 0.03,
         "front {} vs {}",
         u.front_compliance_deg_g,
-        u.bicycle_front_compliance_deg_g
+        u.bicycle_scrub_front_compliance_deg_g
     );
     assert!(
-        rel(u.rear_compliance_deg_g, u.bicycle_rear_compliance_deg_g) < 0.04,
+        rel(
+            u.rear_compliance_deg_g,
+            u.bicycle_scrub_rear_compliance_deg_g
+        ) < 0.03,
         "rear {} vs {}",
         u.rear_compliance_deg_g,
-        u.bicycle_rear_compliance_deg_g
+        u.bicycle_scrub_rear_compliance_deg_g
     );
     assert!(
         u.understeer_gradient_deg_g > 0.0
             && u.understeer_gradient_deg_g < 0.2 * u.front_compliance_deg_g
     );
     assert!(u.samples > 500, "{}", u.samples);
+}
+
+/// The understeer gradient's speed dependence is the twin tyres' scrub: a pair's tyres roll at
+/// the same wheel speed while the outer one runs r s faster, so their longitudinal forces
+/// differ by C_κ r s/u and resist the yaw with C_κ s² r/(2u); the lateral force that moves to
+/// the front axle, S a_y/u², raises K by S/(u² L') (1/C_f + 1/C_r) (src/handling/bicycle.rs,
+/// C_κ from the .tir at the twin's static load). The solo tractor's ramp steer at 45 and 90
+/// km/h: the multibody's K falls by 0.155 deg/g, the closed form by 0.158 (within 4 %; 1.8 %
+/// measured). What is left of K beside the bicycle does not depend on the speed.
+#[test]
+fn the_understeer_gradient_falls_with_speed_as_the_twin_tyres_scrub() {
+    let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let ramp = RampSteer {
+        rate_rad_s: 1.5f64.to_radians(),
+        start_s: 3.0,
+        duration_s: 30.0,
+        max_ay_m_s2: 1.0,
+        servo: Servo::default(),
+    };
+    let at = |speed: f64| {
+        let mut sc = scene.clone();
+        sc.spec.vehicle.as_mut().unwrap().speed_m_s = Some(speed);
+        ramp_steer(&sc, &parts, &ramp, &mut |_| {}).unwrap().1
+    };
+    let (slow, fast) = (at(12.5), at(25.0));
+    let multibody = slow.understeer_gradient_deg_g - fast.understeer_gradient_deg_g;
+    let closed =
+        slow.bicycle_scrub_understeer_gradient_deg_g - fast.bicycle_scrub_understeer_gradient_deg_g;
+    println!(
+        "K at 12.5 / 25 m/s: multibody {:.4} / {:.4}, bicycle with scrub {:.4} / {:.4}",
+        slow.understeer_gradient_deg_g,
+        fast.understeer_gradient_deg_g,
+        slow.bicycle_scrub_understeer_gradient_deg_g,
+        fast.bicycle_scrub_understeer_gradient_deg_g
+    );
+    assert!(closed > 0.1, "{closed}");
+    assert!(
+        (multibody / closed - 1.0).abs() < 0.04,
+        "{multibody} vs {closed}"
+    );
+    // The bicycle without the scrub does not depend on the speed.
+    assert_eq!(
+        slow.bicycle_understeer_gradient_deg_g,
+        fast.bicycle_understeer_gradient_deg_g
+    );
 }
 
 /// The sweep's frequency response against a sine dwell (another method: a steady 0.2 Hz

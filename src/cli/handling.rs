@@ -552,38 +552,63 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
             "understeer gradient (deg/g)",
             u.understeer_gradient_deg_g,
             u.bicycle_understeer_gradient_deg_g,
+            u.bicycle_scrub_understeer_gradient_deg_g,
         ),
         (
             "front axle cornering compliance (deg/g)",
             u.front_compliance_deg_g,
             u.bicycle_front_compliance_deg_g,
+            u.bicycle_scrub_front_compliance_deg_g,
         ),
         (
             "rear axle cornering compliance (deg/g)",
             u.rear_compliance_deg_g,
             u.bicycle_rear_compliance_deg_g,
+            u.bicycle_scrub_rear_compliance_deg_g,
         ),
         (
             "steering-wheel gradient (deg/g)",
             u.steering_wheel_gradient_deg_g,
             f64::NAN,
+            f64::NAN,
         ),
-        ("effective steering ratio", u.steering_ratio, f64::NAN),
-        ("rear axle steer (deg/g)", u.rear_axle_steer_deg_g, f64::NAN),
-        ("roll gradient (deg/g)", u.roll_gradient_deg_g, f64::NAN),
+        (
+            "effective steering ratio",
+            u.steering_ratio,
+            f64::NAN,
+            f64::NAN,
+        ),
+        (
+            "rear axle steer (deg/g)",
+            u.rear_axle_steer_deg_g,
+            f64::NAN,
+            f64::NAN,
+        ),
+        (
+            "roll gradient (deg/g)",
+            u.roll_gradient_deg_g,
+            f64::NAN,
+            f64::NAN,
+        ),
         (
             "steering-wheel torque (N m/g)",
             u.steering_torque_n_m_g,
             f64::NAN,
+            f64::NAN,
         ),
     ];
-    println!("figure,multibody,bicycle");
-    for (name, m, b) in rows {
-        if b.is_nan() {
-            println!("{name},{m:.5},");
+    // bicycle: cornering stiffnesses and trails alone; bicycle_dual_scrub: with the twin
+    // tyres' scrub moment at the run's speed (src/handling/bicycle.rs)
+    println!("figure,multibody,bicycle,bicycle_dual_scrub");
+    let cell = |x: f64| {
+        if x.is_nan() {
+            String::new()
         } else {
-            println!("{name},{m:.5},{b:.5}");
+            format!("{x:.5}")
         }
+    };
+    for (name, m, b, s) in rows {
+        println!("{name},{m:.5},{},{}", cell(b), cell(s));
     }
     if let Some(dir) = &a.out {
         let (csv, json) = (dir.join("ramp.csv"), dir.join("understeer.json"));

@@ -5,9 +5,9 @@ use crate::error::{Error, Result};
 use crate::model::{ElementKind, Model};
 use realfft::num_complex::Complex64;
 
-/// The linear bicycle model with the tyres' aligning moments:
+/// The linear bicycle model with the tyres' aligning moments and the dual tyres' scrub:
 ///
-/// m (v̇ + u r) = F_f + F_r,  I_z ṙ = (a − t_f) F_f − (b + t_r) F_r,
+/// m (v̇ + u r) = F_f + F_r,  I_z ṙ = (a − t_f) F_f − (b + t_r) F_r − S r/u,
 /// F_f = C_f α_f, α_f = δ − (v + a r)/u,  F_r = C_r α_r, α_r = −(v − b r)/u,
 ///
 /// with v the lateral velocity of the centre of mass, r the yaw rate, u the forward speed, δ the
@@ -15,10 +15,18 @@ use realfft::num_complex::Complex64;
 /// mass, C the axle cornering stiffnesses and t the pneumatic trails (the aligning moment
 /// −t F moves each axle's force behind its contact centre).
 ///
+/// S r/u is the yaw moment of twin tyres on one hub: turning at r, the pair's outer tyre
+/// rolls r s faster than the inner one (s the twin spacing) at the same wheel speed, so their
+/// slip ratios differ by r s/u and their longitudinal forces by C_κ r s/u, a moment
+/// C_κ s² r/(2u) against the turn; S = Σ over the pairs of C_κ s²/2, C_κ the longitudinal slip
+/// stiffness of one tyre at its static load.
+///
 /// Steady state: δ = L/R + K a_y with the understeer gradient
-/// K = m/L' · ((b + t_r)/C_f − (a − t_f)/C_r), L' = a − t_f + b + t_r; each axle's slip angle
-/// per lateral acceleration (its cornering compliance) is D_f = m (b + t_r)/(L' C_f),
-/// D_r = m (a − t_f)/(L' C_r), K = D_f − D_r.
+/// K = m/L' · ((b + t_r)/C_f − (a − t_f)/C_r), L' = a − t_f + b + t_r, without the scrub; each
+/// axle's slip angle per lateral acceleration (its cornering compliance) is
+/// D_f = m (b + t_r)/(L' C_f), D_r = m (a − t_f)/(L' C_r), K = D_f − D_r. The scrub shifts
+/// S/u² of lateral force per a_y to the front axle (D_f + S/(u² L' C_f), D_r − S/(u² L' C_r)):
+/// the gradient at speed u is K + S/(u² L') (1/C_f + 1/C_r).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Bicycle {
     /// Mass, kg.
@@ -37,6 +45,9 @@ pub struct Bicycle {
     pub tf_m: f64,
     /// Rear pneumatic trail, m.
     pub tr_m: f64,
+    /// The twin tyres' scrub coefficient S = Σ C_κ s²/2 over the pairs, N m² (0 without
+    /// twins).
+    pub dual_scrub_n_m2: f64,
 }
 
 impl Bicycle {
@@ -49,25 +60,40 @@ impl Bicycle {
         self.a_m - self.tf_m + self.b_m + self.tr_m
     }
 
-    /// Cornering compliances (D_f, D_r): each axle's slip angle per lateral acceleration,
-    /// rad/(m/s²).
+    /// Cornering compliances (D_f, D_r): each axle's slip angle per lateral acceleration
+    /// from the cornering stiffnesses and trails alone (no scrub), rad/(m/s²).
     pub fn axle_compliances(&self) -> (f64, f64) {
+        self.axle_compliances_at(f64::INFINITY)
+    }
+
+    /// Cornering compliances (D_f, D_r) at forward speed `u` (m/s), with the twin tyres'
+    /// scrub, rad/(m/s²).
+    pub fn axle_compliances_at(&self, u: f64) -> (f64, f64) {
         let l = self.effective_wheelbase();
+        let shift = self.dual_scrub_n_m2 / (u * u);
         (
-            self.mass_kg * (self.b_m + self.tr_m) / (l * self.cf_n_rad),
-            self.mass_kg * (self.a_m - self.tf_m) / (l * self.cr_n_rad),
+            (self.mass_kg * (self.b_m + self.tr_m) + shift) / (l * self.cf_n_rad),
+            (self.mass_kg * (self.a_m - self.tf_m) - shift) / (l * self.cr_n_rad),
         )
     }
 
-    /// The understeer gradient K = D_f − D_r, rad/(m/s²) (positive: understeer).
+    /// The understeer gradient K = D_f − D_r from the cornering stiffnesses and trails alone,
+    /// rad/(m/s²) (positive: understeer).
     pub fn understeer_gradient(&self) -> f64 {
         let (df, dr) = self.axle_compliances();
         df - dr
     }
 
-    /// Steady-state yaw-rate gain r/δ = u/(L + K u²) at forward speed `u` (m/s), 1/s.
+    /// The understeer gradient at forward speed `u` (m/s), with the twin tyres' scrub,
+    /// rad/(m/s²).
+    pub fn understeer_gradient_at(&self, u: f64) -> f64 {
+        let (df, dr) = self.axle_compliances_at(u);
+        df - dr
+    }
+
+    /// Steady-state yaw-rate gain r/δ = u/(L + K(u) u²) at forward speed `u` (m/s), 1/s.
     pub fn yaw_rate_gain(&self, u: f64) -> f64 {
-        u / (self.wheelbase() + self.understeer_gradient() * u * u)
+        u / (self.wheelbase() + self.understeer_gradient_at(u) * u * u)
     }
 
     /// The yaw-rate response r/δ (1/s) at frequency `f_hz` and forward speed `u` (m/s).
@@ -81,7 +107,7 @@ impl Bicycle {
         let m11 = s * m + (cf + cr) / u;
         let m12 = Complex64::new(m * u + (a * cf - b * cr) / u, 0.0);
         let m21 = Complex64::new((am * cf - bm * cr) / u, 0.0);
-        let m22 = s * iz + (am * a * cf + bm * b * cr) / u;
+        let m22 = s * iz + (am * a * cf + bm * b * cr + self.dual_scrub_n_m2) / u;
         let (b1, b2) = (cf, am * cf);
         let det = m11 * m22 - m12 * m21;
         (m11 * b2 - m21 * b1) / det
@@ -92,8 +118,9 @@ impl Bicycle {
     /// (tyres within 0.5 m in x form one axle); the static axle loads by the lever rule, shared
     /// equally by the axle's contacts (a twin tyre is two); each axle's cornering stiffness
     /// and pneumatic trail from its tyre files at that load (slope of F_y and M_z at zero slip
-    /// angle, no camber, free rolling at `speed_m_s`). Fails unless there are exactly two
-    /// axles.
+    /// angle, no camber, free rolling at `speed_m_s`); each twin pair's scrub from its tyre's
+    /// slip stiffness C_κ at that load (slope of F_x at zero slip ratio). Fails unless there
+    /// are exactly two axles.
     pub fn from_model(model: &Model, gravity: f64, speed_m_s: f64) -> Result<Bicycle> {
         let poses = model.design_poses();
         let (mut m, mut mx, mut my) = (0.0, 0.0, 0.0);
@@ -150,26 +177,33 @@ impl Bicycle {
         let loads = [w * b / (a + b), w * a / (a + b)];
         let mut c = [0.0; 2];
         let mut t = [0.0; 2];
+        let mut scrub = 0.0;
         for (k, (_, tyres)) in axles.iter().enumerate() {
-            let contacts: Vec<(&crate::model::tyre_params::TyreParams, usize)> = tyres
+            let contacts: Vec<(&crate::model::tyre_params::TyreParams, f64)> = tyres
                 .iter()
                 .map(|&e| match &model.elements[e].kind {
-                    ElementKind::Tyre(s) => {
-                        (&*s.params, if s.twin_spacing_m > 0.0 { 2 } else { 1 })
-                    }
+                    ElementKind::Tyre(s) => (&*s.params, s.twin_spacing_m.max(0.0)),
                     _ => unreachable!("tyres only"),
                 })
                 .collect();
-            let n: usize = contacts.iter().map(|c| c.1).sum();
-            let fz = loads[k] / n as f64;
+            let count = |twin: f64| if twin > 0.0 { 2.0 } else { 1.0 };
+            let n: f64 = contacts.iter().map(|c| count(c.1)).sum();
+            let fz = loads[k] / n;
             let (mut cy, mut cm) = (0.0, 0.0);
-            for (p, count) in contacts {
+            for (p, twin) in contacts {
                 let h = 0.05; // deg
                 let plus = crate::tyres::curve::point(p, fz, h, 0.0, 0.0, speed_m_s);
                 let minus = crate::tyres::curve::point(p, fz, -h, 0.0, 0.0, speed_m_s);
                 let da = 2.0 * h.to_radians();
-                cy += count as f64 * (plus.fy_n - minus.fy_n) / da;
-                cm += count as f64 * (plus.mz_nm - minus.mz_nm) / da;
+                cy += count(twin) * (plus.fy_n - minus.fy_n) / da;
+                cm += count(twin) * (plus.mz_nm - minus.mz_nm) / da;
+                if twin > 0.0 {
+                    let dk = 1e-4;
+                    let fore = crate::tyres::curve::point(p, fz, 0.0, dk, 0.0, speed_m_s);
+                    let aft = crate::tyres::curve::point(p, fz, 0.0, -dk, 0.0, speed_m_s);
+                    let c_kappa = (fore.fx_n - aft.fx_n) / (2.0 * dk);
+                    scrub += c_kappa.abs() * twin * twin / 2.0;
+                }
             }
             // ISO-W: F_y = −C α for a positive slip angle; the trail t = −M_z/F_y.
             c[k] = cy.abs();
@@ -184,6 +218,7 @@ impl Bicycle {
             cr_n_rad: c[1],
             tf_m: t[0],
             tr_m: t[1],
+            dual_scrub_n_m2: scrub,
         })
     }
 }
@@ -202,6 +237,7 @@ mod tests {
             cr_n_rad: 6.5e5,
             tf_m: 0.05,
             tr_m: 0.04,
+            dual_scrub_n_m2: 0.0,
         }
     }
 
@@ -225,5 +261,28 @@ mod tests {
         let l = b.wheelbase();
         let k = b.mass_kg / l * (b.b_m / b.cf_n_rad - b.a_m / b.cr_n_rad);
         assert!((b.understeer_gradient() - k).abs() < 1e-15);
+    }
+
+    /// The scrub moment S r/u in the steady state of the dynamic equations: the yaw-rate gain
+    /// from the response at zero frequency equals u/(L + K(u) u²) with K(u) the gradient with
+    /// the scrub's S/(u² L') (1/C_f + 1/C_r), which is larger at low speed.
+    #[test]
+    fn the_scrub_raises_the_gradient_as_its_steady_state() {
+        let b = Bicycle {
+            dual_scrub_n_m2: 2.6e4,
+            ..truck()
+        };
+        for u in [8.0, 16.0, 25.0] {
+            let h = b.yaw_rate_response(u, 1e-7);
+            assert!((h.re / b.yaw_rate_gain(u) - 1.0).abs() < 1e-9, "{u}: {h}");
+            let l = b.a_m - b.tf_m + b.b_m + b.tr_m;
+            let extra = 2.6e4 / (u * u * l) * (1.0 / b.cf_n_rad + 1.0 / b.cr_n_rad);
+            let k = b.understeer_gradient_at(u) - b.understeer_gradient();
+            assert!((k / extra - 1.0).abs() < 1e-12, "{u}: {k} vs {extra}");
+        }
+        assert_eq!(
+            b.understeer_gradient_at(f64::INFINITY),
+            b.understeer_gradient()
+        );
     }
 }

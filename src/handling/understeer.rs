@@ -66,12 +66,18 @@ pub struct Understeer {
     pub roll_gradient_deg_g: f64,
     /// Steering-wheel torque per g, N m/g (NaN without a steering gear).
     pub steering_torque_n_m_g: f64,
-    /// The bicycle model's K, deg/g.
+    /// The bicycle model's K from the cornering stiffnesses and trails alone, deg/g.
     pub bicycle_understeer_gradient_deg_g: f64,
     /// The bicycle model's front compliance, deg/g.
     pub bicycle_front_compliance_deg_g: f64,
     /// The bicycle model's rear compliance, deg/g.
     pub bicycle_rear_compliance_deg_g: f64,
+    /// The bicycle model's K with the twin tyres' scrub at the run's speed, deg/g.
+    pub bicycle_scrub_understeer_gradient_deg_g: f64,
+    /// Its front compliance with the scrub, deg/g.
+    pub bicycle_scrub_front_compliance_deg_g: f64,
+    /// Its rear compliance with the scrub, deg/g.
+    pub bicycle_scrub_rear_compliance_deg_g: f64,
     /// The bicycle model itself (mass, inertia, axle positions, cornering stiffnesses, trails).
     pub bicycle: Option<Bicycle>,
 }
@@ -181,13 +187,20 @@ pub fn understeer(
     let dfs = series(&|i| df(i));
     let k = slope(&ay, &k_path);
     let bic = bicycle.map(|b| (b.understeer_gradient(), b.axle_compliances()));
+    let speed = pick.iter().map(|&i| u[i]).sum::<f64>() / pick.len() as f64;
+    let scrub = bicycle.map(|b| {
+        (
+            b.understeer_gradient_at(speed),
+            b.axle_compliances_at(speed),
+        )
+    });
     Ok(Understeer {
         samples: pick.len(),
         ay_range_m_s2: [
             ay.iter().cloned().fold(f64::INFINITY, f64::min),
             ay.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
         ],
-        speed_m_s: pick.iter().map(|&i| u[i]).sum::<f64>() / pick.len() as f64,
+        speed_m_s: speed,
         understeer_gradient_deg_g: deg_g(k, g),
         front_compliance_deg_g: deg_g(slope(&ay, &af), g),
         rear_compliance_deg_g: deg_g(slope(&ay, &ar), g),
@@ -202,6 +215,9 @@ pub fn understeer(
         bicycle_understeer_gradient_deg_g: bic.map(|b| deg_g(b.0, g)).unwrap_or(f64::NAN),
         bicycle_front_compliance_deg_g: bic.map(|b| deg_g(b.1 .0, g)).unwrap_or(f64::NAN),
         bicycle_rear_compliance_deg_g: bic.map(|b| deg_g(b.1 .1, g)).unwrap_or(f64::NAN),
+        bicycle_scrub_understeer_gradient_deg_g: scrub.map(|b| deg_g(b.0, g)).unwrap_or(f64::NAN),
+        bicycle_scrub_front_compliance_deg_g: scrub.map(|b| deg_g(b.1 .0, g)).unwrap_or(f64::NAN),
+        bicycle_scrub_rear_compliance_deg_g: scrub.map(|b| deg_g(b.1 .1, g)).unwrap_or(f64::NAN),
         bicycle,
     })
 }
