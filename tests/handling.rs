@@ -665,3 +665,101 @@ fn every_shipped_scene_loads() {
     };
     assert_eq!(*part, 1);
 }
+
+/// What separates the multibody's understeer gradient from the bicycle's, removed one by one:
+/// the tractor on a copy of its tyre file without rolling resistance (QSY1), camber terms
+/// (PKY3, PHY3, PVY3, PVY4, PDY3, PEY3, PEY4 and the aligning moment's QBZ4, QBZ5, QDZ3, QDZ4,
+/// QDZ8, QDZ9, QEZ5, QHZ3, QHZ4) and offsets (ply steer and conicity PHY1, PHY2, PVY1, PVY2,
+/// QHZ1, QHZ2, QDZ6, QDZ7: on mirrored tyres they give a lateral force in proportion to the
+/// load transfer), fitted up to 0.3 m/s² (a slow ramp, 0.5 deg/s): K within 10 % of the
+/// bicycle with the twin tyres' scrub (0.967 against 0.888 deg/g, 8.9 %; with the file as
+/// shipped and the default fit, 1.227 against 0.885), the rear axle's compliance within 1 %
+/// (0.1 %) and the front's within 1.5 % (1.0 %).
+#[test]
+fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle() {
+    let dir = tempfile::tempdir().unwrap();
+    let copy = |from: &std::path::Path, to: &std::path::Path| {
+        for entry in walk(from) {
+            let rel = entry.strip_prefix(from).unwrap();
+            let dest = to.join(rel);
+            std::fs::create_dir_all(dest.parent().unwrap()).unwrap();
+            std::fs::copy(&entry, &dest).unwrap();
+        }
+    };
+    fn walk(p: &std::path::Path) -> Vec<std::path::PathBuf> {
+        let mut out = Vec::new();
+        for e in std::fs::read_dir(p).unwrap() {
+            let path = e.unwrap().path();
+            if path.is_dir() {
+                out.extend(walk(&path));
+            } else {
+                out.push(path);
+            }
+        }
+        out
+    }
+    copy(&common::repo("urdf"), &dir.path().join("urdf"));
+    std::fs::create_dir_all(dir.path().join("scenes")).unwrap();
+    std::fs::copy(
+        common::repo("scenes/handling_solo_rigid.toml"),
+        dir.path().join("scenes/handling_solo_rigid.toml"),
+    )
+    .unwrap();
+    let tir = dir.path().join("urdf/tyres/CityBus_Pac02Tire.tir");
+    let zero = [
+        "QSY1", "PKY3", "PHY3", "PVY3", "PVY4", "PDY3", "PEY3", "PEY4", "QBZ4", "QBZ5", "QDZ3",
+        "QDZ4", "QDZ8", "QDZ9", "QEZ5", "QHZ3", "QHZ4", "PHY1", "PHY2", "PVY1", "PVY2", "QHZ1",
+        "QHZ2", "QDZ6", "QDZ7",
+    ];
+    let mut hits = 0;
+    let text: String = std::fs::read_to_string(&tir)
+        .unwrap()
+        .lines()
+        .map(|line| {
+            let key = line.split('=').next().unwrap_or("").trim();
+            if zero.contains(&key) {
+                hits += 1;
+                let comment = line.find('$').map(|i| &line[i..]).unwrap_or("");
+                format!("{key} = 0 {comment}\n")
+            } else {
+                format!("{line}\n")
+            }
+        })
+        .collect();
+    assert_eq!(hits, zero.len());
+    std::fs::write(&tir, text).unwrap();
+    let scene = Scene::load(&dir.path().join("scenes/handling_solo_rigid.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let ramp = RampSteer {
+        rate_rad_s: 0.5f64.to_radians(),
+        start_s: 3.0,
+        duration_s: 40.0,
+        max_ay_m_s2: 0.3,
+        servo: Servo::default(),
+    };
+    let (_, u) = ramp_steer(&scene, &parts, &ramp, &mut |_| {}).unwrap();
+    let rel = |a: f64, b: f64| a / b - 1.0;
+    let (k, front, rear) = (
+        rel(
+            u.understeer_gradient_deg_g,
+            u.bicycle_scrub_understeer_gradient_deg_g,
+        ),
+        rel(
+            u.front_compliance_deg_g,
+            u.bicycle_scrub_front_compliance_deg_g,
+        ),
+        rel(
+            u.rear_compliance_deg_g,
+            u.bicycle_scrub_rear_compliance_deg_g,
+        ),
+    );
+    println!(
+        "K {:.4} against {:.4} ({:+.1} %), front {:+.2} %, rear {:+.2} %",
+        u.understeer_gradient_deg_g,
+        u.bicycle_scrub_understeer_gradient_deg_g,
+        100.0 * k,
+        100.0 * front,
+        100.0 * rear
+    );
+    assert!(k.abs() < 0.10 && front.abs() < 0.015 && rear.abs() < 0.01);
+}

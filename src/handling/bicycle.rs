@@ -70,7 +70,11 @@ impl Bicycle {
     /// scrub, rad/(m/s²).
     pub fn axle_compliances_at(&self, u: f64) -> (f64, f64) {
         let l = self.effective_wheelbase();
-        let shift = self.dual_scrub_n_m2 / (u * u);
+        let shift = if self.dual_scrub_n_m2 == 0.0 {
+            0.0
+        } else {
+            self.dual_scrub_n_m2 / (u * u)
+        };
         (
             (self.mass_kg * (self.b_m + self.tr_m) + shift) / (l * self.cf_n_rad),
             (self.mass_kg * (self.a_m - self.tf_m) - shift) / (l * self.cr_n_rad),

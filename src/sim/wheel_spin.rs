@@ -3,7 +3,8 @@
 //!
 //! A wheel on a continuous joint whose only business is spinning (a leaf link carrying a tyre,
 //! axisymmetric with its centre of mass on the axis, no servo, prescribed motion, coupling or
-//! commanded brake on the joint; [`foldable_wheels`]) is merged into its carrier's Rapier body
+//! commanded brake on the joint, not named in `solver.impulse_joints`; [`foldable_wheels`]) is
+//! merged into its carrier's Rapier body
 //! with its mass and its inertia less the spin component, P I P with P = 1 − a aᵀ (a the spin
 //! axis). What the merged body lacks is the spin degree of freedom, integrated here with the
 //! same symplectic Euler step Rapier takes:

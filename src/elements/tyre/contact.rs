@@ -88,6 +88,10 @@ impl Cams {
             }
             let s = s_of(centre);
             let floor = road.height(p.x + s * h.x, p.y + s * h.y);
+            if !floor.is_finite() {
+                // no lower bound (a NaN sample): every sample, as the plain maximum skips it
+                return self.half;
+            }
             // offsets fall from the centre outwards
             (0..=self.half)
                 .rev()
