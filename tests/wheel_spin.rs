@@ -363,3 +363,61 @@ fn a_wheel_folded_into_a_fixed_carrier_keeps_its_energies() {
     assert!((pb - 30.0 * 9.81 * 5.0).abs() < 1e-9 * pb, "{pb}");
     assert!((pf - pb).abs() < 1e-9 * pb, "{pf} vs {pb}");
 }
+
+/// A wheel folded into a kinematic carrier (moved by a prescribed lift, 0.1 m at 1 Hz) keeps
+/// the kinetic and potential energy of the wheel as a body: ½ m v² of the lift and ½ ωᵀ I ω
+/// of its spin, with the wheel's inertial frame turned 90° about x (its spin inertia on the
+/// frame's z), and m g z; after a 40 N m spin-up for 0.55 s the two mappings within 1e-8
+/// (3e-10 measured) and the closed form within 1e-3 (6e-4: the lift's speed is Rapier's
+/// step-averaged one).
+#[test]
+fn a_wheel_folded_into_a_kinematic_carrier_keeps_its_energies() {
+    let dir = tempfile::tempdir().unwrap();
+    let tir = common::repo("urdf/tyres/CityBus_Pac02Tire.tir");
+    std::fs::write(
+        dir.path().join("lift.urdf"),
+        format!(
+            r#"<robot name="lift" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  <link name="carrier"><inertial><mass value="50"/><inertia ixx="4" ixy="0" ixz="0" iyy="3" iyz="0" izz="4"/></inertial></link>
+  <link name="wheel"><inertial><origin rpy="1.5707963267948966 0 0"/><mass value="30"/><inertia ixx="11" ixy="0" ixz="0" iyy="11" iyz="0" izz="20"/></inertial></link>
+  <joint name="lift" type="prismatic"><parent link="world"/><child link="carrier"/><origin xyz="0 0 5"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1e6" velocity="10"/></joint>
+  <joint name="spin" type="continuous"><parent link="carrier"/><child link="wheel"/><origin xyz="0 0.3 0"/><axis xyz="0 1 0"/></joint>
+  <truckdyn:tyre name="tyre" link="wheel" tir="{}" contact="point"/>
+</robot>"#,
+            tir.display()
+        ),
+    )
+    .unwrap();
+    let energies = |wheels: &str| {
+        let text = format!(
+            "model = \"lift.urdf\"\n[run]\nduration_s = 0.55\n\
+             [solver]\njoints = \"impulse\"\nwheels = \"{wheels}\"\n\
+             [[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = {{ type = \"constant\", value = 40.0 }}\n\
+             [[inputs]]\ntype = \"joint_motion\"\njoint = \"lift\"\nsignal = {{ type = \"sine\", amplitude = 0.1, frequency_hz = 1.0 }}\n"
+        );
+        std::fs::write(dir.path().join(format!("k_{wheels}.toml")), text).unwrap();
+        let scene = Scene::load(&dir.path().join(format!("k_{wheels}.toml"))).unwrap();
+        let (mut sim, _) = scene.build().unwrap();
+        for _ in 0..550 {
+            sim.step().unwrap();
+        }
+        (
+            sim.bodies.len(),
+            sim.kinetic_energy(),
+            sim.potential_energy(),
+        )
+    };
+    let (nb, kb, pb) = energies("bodies");
+    let (nf, kf, pf) = energies("folded");
+    println!("bodies {nb}: {kb} J, {pb} J; folded {nf}: {kf} J, {pf} J");
+    // world, the lifted carrier (+ the folded wheel) / and the wheel
+    assert_eq!((nf, nb), (2, 3));
+    // the spin: w = T t / I_s = 1.1 rad/s, ½ I_s w² = 12.1 J; the lift's speed at 0.55 s:
+    // 0.2 π cos(1.1 π) = −0.598 m/s, ½ m v² = 5.36 J (the carrier's own, kinematic, not counted)
+    let v: f64 = 0.2 * std::f64::consts::PI * (1.1 * std::f64::consts::PI).cos();
+    let want = 12.1 + 0.5 * 30.0 * v * v;
+    assert!((kf / want - 1.0).abs() < 1e-3, "{kf} vs {want}");
+    assert!((kf / kb - 1.0).abs() < 1e-8, "{kf} vs {kb}");
+    assert!((pf / pb - 1.0).abs() < 1e-9, "{pf} vs {pb}");
+}
