@@ -148,6 +148,21 @@ fn the_anti_roll_bar_couples_roll_and_leaves_bounce() {
     }
 }
 
+/// The rigid solo tractor's scene, its parts and the default ramp steer (1.5 deg/s from 3 s,
+/// 30 s, fitted up to 1 m/s²).
+fn solo_rigid_ramp() -> (Scene, VehicleParts, RampSteer) {
+    let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
+    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let ramp = RampSteer {
+        rate_rad_s: 1.5f64.to_radians(),
+        start_s: 3.0,
+        duration_s: 30.0,
+        max_ay_m_s2: 1.0,
+        servo: Servo::default(),
+    };
+    (scene, parts, ramp)
+}
+
 /// Constant-speed ramp steer of the solo tractor with the rigid front axle at 60 km/h, fitted up
 /// to 1 m/s²: each axle's cornering compliance (its mean slip angle per lateral acceleration)
 /// against the linear bicycle model built from the same model (static loads by the lever rule,
@@ -161,15 +176,7 @@ fn the_anti_roll_bar_couples_roll_and_leaves_bounce() {
 /// understeer and below the front compliance.
 #[test]
 fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
-    let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
-    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
-    let ramp = RampSteer {
-        rate_rad_s: 1.5f64.to_radians(),
-        start_s: 3.0,
-        duration_s: 30.0,
-        max_ay_m_s2: 1.0,
-        servo: Servo::default(),
-    };
+    let (scene, parts, ramp) = solo_rigid_ramp();
     let (_, u) = ramp_steer(&scene, &parts, &ramp, &mut |_| {}).unwrap();
     println!("{}", serde_json::to_string_pretty(&u).unwrap());
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
@@ -207,15 +214,7 @@ fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
 /// measured). What is left of K beside the bicycle does not depend on the speed.
 #[test]
 fn the_understeer_gradient_falls_with_speed_as_the_twin_tyres_scrub() {
-    let scene = Scene::load(&common::repo("scenes/handling_solo_rigid.toml")).unwrap();
-    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
-    let ramp = RampSteer {
-        rate_rad_s: 1.5f64.to_radians(),
-        start_s: 3.0,
-        duration_s: 30.0,
-        max_ay_m_s2: 1.0,
-        servo: Servo::default(),
-    };
+    let (scene, parts, ramp) = solo_rigid_ramp();
     let at = |speed: f64| {
         let mut sc = scene.clone();
         sc.spec.vehicle.as_mut().unwrap().speed_m_s = Some(speed);

@@ -319,6 +319,32 @@ fn a_folded_wheel_link_pose_at_forces_is_the_pose_at_the_start_of_the_step() {
     assert!(turned > 3e-4, "the wheel turned {turned} rad a step");
 }
 
+/// Builds `model` (a file in `dir`) under `wheels` with the extra TOML `inputs`, steps it
+/// `steps` times and returns (Rapier bodies, kinetic energy, potential energy).
+fn energies_after(
+    dir: &std::path::Path,
+    model: &str,
+    wheels: &str,
+    steps: usize,
+    inputs: &str,
+) -> (usize, f64, f64) {
+    let text = format!(
+        "model = \"{model}\"\n[run]\nduration_s = 1.0\n\
+         [solver]\njoints = \"impulse\"\nwheels = \"{wheels}\"\n{inputs}"
+    );
+    let path = dir.join(format!("energies_{wheels}.toml"));
+    std::fs::write(&path, text).unwrap();
+    let (mut sim, _) = Scene::load(&path).unwrap().build().unwrap();
+    for _ in 0..steps {
+        sim.step().unwrap();
+    }
+    (
+        sim.bodies.len(),
+        sim.kinetic_energy(),
+        sim.potential_energy(),
+    )
+}
+
 /// A wheel folded into a fixed carrier (no dynamic body) keeps its energies: the kinetic
 /// energy ½ I_s w² and the potential energy m g z of the wheel as a body, 1e-9 relative after
 /// a 40 N m spin-up for 0.5 s.
@@ -334,24 +360,8 @@ fn a_wheel_folded_into_a_fixed_carrier_keeps_its_energies() {
         );
     assert!(urdf.contains(r#"type="fixed""#));
     std::fs::write(dir.path().join("fixed.urdf"), urdf).unwrap();
-    let energies = |wheels: &str| {
-        let text = format!(
-            "model = \"fixed.urdf\"\n[run]\nduration_s = 0.5\n\
-             [solver]\njoints = \"impulse\"\nwheels = \"{wheels}\"\n\
-             [[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = {{ type = \"constant\", value = 40.0 }}\n"
-        );
-        std::fs::write(dir.path().join(format!("e_{wheels}.toml")), text).unwrap();
-        let scene = Scene::load(&dir.path().join(format!("e_{wheels}.toml"))).unwrap();
-        let (mut sim, _) = scene.build().unwrap();
-        for _ in 0..500 {
-            sim.step().unwrap();
-        }
-        (
-            sim.bodies.len(),
-            sim.kinetic_energy(),
-            sim.potential_energy(),
-        )
-    };
+    let spin_up = "[[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = { type = \"constant\", value = 40.0 }\n";
+    let energies = |wheels: &str| energies_after(dir.path(), "fixed.urdf", wheels, 500, spin_up);
     let (nb, kb, pb) = energies("bodies");
     let (nf, kf, pf) = energies("folded");
     println!("bodies {nb}: {kb} J, {pb} J; folded {nf}: {kf} J, {pf} J");
@@ -389,25 +399,9 @@ fn a_wheel_folded_into_a_kinematic_carrier_keeps_its_energies() {
         ),
     )
     .unwrap();
-    let energies = |wheels: &str| {
-        let text = format!(
-            "model = \"lift.urdf\"\n[run]\nduration_s = 0.55\n\
-             [solver]\njoints = \"impulse\"\nwheels = \"{wheels}\"\n\
-             [[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = {{ type = \"constant\", value = 40.0 }}\n\
-             [[inputs]]\ntype = \"joint_motion\"\njoint = \"lift\"\nsignal = {{ type = \"sine\", amplitude = 0.1, frequency_hz = 1.0 }}\n"
-        );
-        std::fs::write(dir.path().join(format!("k_{wheels}.toml")), text).unwrap();
-        let scene = Scene::load(&dir.path().join(format!("k_{wheels}.toml"))).unwrap();
-        let (mut sim, _) = scene.build().unwrap();
-        for _ in 0..550 {
-            sim.step().unwrap();
-        }
-        (
-            sim.bodies.len(),
-            sim.kinetic_energy(),
-            sim.potential_energy(),
-        )
-    };
+    let inputs = "[[inputs]]\ntype = \"joint_torque\"\njoint = \"spin\"\nsignal = { type = \"constant\", value = 40.0 }\n\
+                  [[inputs]]\ntype = \"joint_motion\"\njoint = \"lift\"\nsignal = { type = \"sine\", amplitude = 0.1, frequency_hz = 1.0 }\n";
+    let energies = |wheels: &str| energies_after(dir.path(), "lift.urdf", wheels, 550, inputs);
     let (nb, kb, pb) = energies("bodies");
     let (nf, kf, pf) = energies("folded");
     println!("bodies {nb}: {kb} J, {pb} J; folded {nf}: {kf} J, {pf} J");

@@ -100,26 +100,17 @@ impl Cams {
         };
         let (jr, jf) = (reach(n - self.m), reach(n + self.m));
         let (rear_end, front_start) = (n - self.m + jr, n + self.m - jf);
-        if rear_end + 1 < front_start {
-            // the two reaches apart (a flat or smooth road): the gap is not sampled
-            for (lo, hi) in [(n - self.m - jr, rear_end), (front_start, n + self.m + jf)] {
-                road.heights_along(
-                    pp,
-                    hh,
-                    n as isize - lo as isize,
-                    self.delta,
-                    &mut self.z[lo..=hi],
-                );
-            }
+        let (first, last) = (n - self.m - jr, n + self.m + jf);
+        // the two reaches apart (a flat or smooth road): the gap between them is not sampled
+        let apart = [(first, rear_end), (front_start, last)];
+        let ranges: &[(usize, usize)] = if rear_end + 1 < front_start {
+            &apart
         } else {
-            let (lo, hi) = (n - self.m - jr, n + self.m + jf);
-            road.heights_along(
-                pp,
-                hh,
-                n as isize - lo as isize,
-                self.delta,
-                &mut self.z[lo..=hi],
-            );
+            &[(first, last)]
+        };
+        for &(lo, hi) in ranges {
+            let centre = n as isize - lo as isize;
+            road.heights_along(pp, hh, centre, self.delta, &mut self.z[lo..=hi]);
         }
         let cam = |centre: usize, j: usize| {
             highest(
