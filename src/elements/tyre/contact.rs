@@ -29,6 +29,9 @@ pub use crate::model::TyreContact as ContactModel;
 pub struct Cams {
     /// Cam shape offsets (≤ 0) at ξ = j·delta, j = −half..=half: b_e((1 − |ξ/a_e|^c)^(1/c) − 1).
     offsets: Vec<f64>,
+    /// `beyond[j]`: the highest offset at ±j steps or further from the centre (−∞ past the
+    /// cam's end), what bounds the cam's reach.
+    beyond: Vec<f64>,
     /// Grid step, m.
     delta: f64,
     /// Half the cam separation in steps (l_s = 2 m delta).
@@ -52,9 +55,14 @@ impl Cams {
                 let r = (xi / a_e).abs().min(1.0).powf(c);
                 b_e * ((1.0 - r).max(0.0).powf(1.0 / c) - 1.0)
             })
-            .collect();
+            .collect::<Vec<f64>>();
+        let mut beyond = vec![f64::NEG_INFINITY; half + 2];
+        for j in (0..=half).rev() {
+            beyond[j] = beyond[j + 1].max(offsets[half + j]).max(offsets[half - j]);
+        }
         Cams {
             offsets,
+            beyond,
             delta,
             m,
             half,
@@ -92,11 +100,10 @@ impl Cams {
                 // no lower bound (a NaN sample): every sample, as the plain maximum skips it
                 return self.half;
             }
-            // offsets fall from the centre outwards
+            // the first j beyond which no offset can lift the road above the floor
             (0..=self.half)
-                .rev()
-                .find(|&j| self.offsets[self.half + j] + top >= floor)
-                .unwrap_or(0)
+                .find(|&j| self.beyond[j + 1] + top < floor)
+                .unwrap_or(self.half)
         };
         let (jr, jf) = (reach(n - self.m), reach(n + self.m));
         let (rear_end, front_start) = (n - self.m + jr, n + self.m - jf);
