@@ -108,6 +108,18 @@ fn condition(p: &TyreParams, s: &Slip) -> Conditioned {
     }
 }
 
+/// cos(atan x) = 1/√(1 + x²), without the two transcendental calls.
+#[inline]
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// sin(2 atan y) = 2y/(1 + y²), written 2/(y + 1/y) so that y = 0 and y = ±∞ give 0.
+#[inline]
+fn sin_twice_atan(y: f64) -> f64 {
+    2.0 / (y + y.recip())
+}
+
 /// The Magic Formula's sine/cosine core: atan(Bx − E(Bx − atan Bx)).
 #[inline]
 fn mf_arg(b: f64, e: f64, x: f64) -> f64 {
@@ -121,7 +133,7 @@ pub fn cornering_stiffness(c: &Coefficients, fz: f64, gamma: f64) -> f64 {
     let fz0 = c.fnomin * c.lfzo;
     c.pky1
         * c.fnomin
-        * (2.0 * (fz / (c.pky2 * fz0)).atan()).sin()
+        * sin_twice_atan(fz / (c.pky2 * fz0))
         * c.lfzo
         * c.lky
         * (1.0 - c.pky3 * (gamma.sin() * c.lgay).abs())
@@ -171,7 +183,7 @@ pub fn evaluate(p: &TyreParams, s: &Slip) -> Forces {
     let cy = c.pcy1 * c.lcy;
     let muy = (c.pdy1 + c.pdy2 * dfz) * (1.0 - c.pdy3 * gy * gy) * c.lmuy;
     let dy = muy * fz;
-    let ky0 = c.pky1 * c.fnomin * (2.0 * (fz / (c.pky2 * fz0)).atan()).sin() * c.lfzo * c.lky;
+    let ky0 = c.pky1 * c.fnomin * sin_twice_atan(fz / (c.pky2 * fz0)) * c.lfzo * c.lky;
     let ky = ky0 * (1.0 - c.pky3 * gy.abs());
     let by = ky / guard(cy * dy);
     let shy = ((c.phy1 + c.phy2 * dfz) * c.lhy + c.phy3 * gy) * red;
@@ -205,16 +217,16 @@ pub fn evaluate(p: &TyreParams, s: &Slip) -> Forces {
 
     // Combined slip, Fx (4.E50–E57).
     let exa = (c.rex1 + c.rex2 * dfz).min(1.0);
-    let bxa = c.rbx1 * (c.rbx2 * k).atan().cos() * c.lxal;
+    let bxa = c.rbx1 * cos_atan(c.rbx2 * k) * c.lxal;
     let gxa = |x: f64| (c.rcx1 * mf_arg(bxa, exa, x)).cos();
     let fx = gxa(a + c.rhx1) / gxa(c.rhx1) * fx0;
 
     // Combined slip, Fy (4.E58–E67).
-    let dvyk = muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gs) * (c.rvy4 * a).atan().cos();
+    let dvyk = muy * fz * (c.rvy1 + c.rvy2 * dfz + c.rvy3 * gs) * cos_atan(c.rvy4 * a);
     let svyk = dvyk * (c.rvy5 * (c.rvy6 * k).atan()).sin() * c.lvyka * red;
     let shyk = c.rhy1 + c.rhy2 * dfz;
     let eyk = (c.rey1 + c.rey2 * dfz).min(1.0);
-    let byk = c.rby1 * (c.rby2 * (a - c.rby3)).atan().cos() * c.lyka;
+    let byk = c.rby1 * cos_atan(c.rby2 * (a - c.rby3)) * c.lyka;
     let gyk = |x: f64| (c.rcy1 * mf_arg(byk, eyk, x)).cos();
     let fy = gyk(k + shyk) / gyk(shyk) * fy0 + svyk;
 
@@ -223,7 +235,7 @@ pub fn evaluate(p: &TyreParams, s: &Slip) -> Forces {
     let at_eq = (at.tan().powi(2) + r2).sqrt().atan() * sgn(at);
     let ar_eq = (ar.tan().powi(2) + r2).sqrt().atan() * sgn(ar);
     let t = dt * (ct * mf_arg(bt, et, at_eq)).cos() * cos_ap * red;
-    let mzr = dr * (br * ar_eq).atan().cos() * cos_ap * red;
+    let mzr = dr * cos_atan(br * ar_eq) * cos_ap * red;
     let arm = r0 * (c.ssz1 + c.ssz2 * (fy / fz0) + (c.ssz3 + c.ssz4 * dfz) * gz) * c.ls;
     let mz = -t * (fy - svyk) + mzr + arm * fx;
 
@@ -262,7 +274,7 @@ pub fn sigma_alpha(c: &Coefficients, fz: f64, gamma: f64) -> f64 {
     }
     let gy = gamma.sin() * c.lgay;
     c.pty1
-        * (2.0 * (fz / (c.pty2 * c.fnomin * c.lfzo)).atan()).sin()
+        * sin_twice_atan(fz / (c.pty2 * c.fnomin * c.lfzo))
         * (1.0 - c.pky3 * gy.abs())
         * c.unloaded_radius
         * c.lfzo
@@ -281,4 +293,30 @@ pub fn rolling_radius(c: &Coefficients, cz: f64, rho: f64, omega: f64) -> f64 {
     let rho0 = c.fnomin / cz;
     let rd = rho.max(0.0) / rho0;
     rw - rho0 * (c.dreff * (c.breff * rd).atan() + c.freff * rd)
+}
+
+#[cfg(test)]
+mod identity_tests {
+    use super::*;
+
+    /// The algebraic forms equal the trigonometric ones to rounding, over 40 decades and at
+    /// 0 and ±∞.
+    #[test]
+    fn the_algebraic_forms_are_the_trigonometric_ones() {
+        for k in -200..=200 {
+            for sign in [-1.0, 1.0] {
+                let x = sign * 10f64.powf(k as f64 / 10.0);
+                assert!((cos_atan(x) - x.atan().cos()).abs() < 4e-16, "{x}");
+                assert!(
+                    (sin_twice_atan(x) - (2.0 * x.atan()).sin()).abs() < 4e-16,
+                    "{x}"
+                );
+            }
+        }
+        assert_eq!((cos_atan(0.0), sin_twice_atan(0.0)), (1.0, 0.0));
+        assert_eq!(
+            (cos_atan(f64::INFINITY), sin_twice_atan(f64::INFINITY)),
+            (0.0, 0.0)
+        );
+    }
 }
