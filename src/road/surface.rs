@@ -147,7 +147,7 @@ impl ProfileSurface {
 
 impl ProfileSurface {
     /// The height in segment `i` at fraction `f` and lateral position `y`.
-    #[inline]
+    #[inline(always)]
     fn height_at(&self, i: usize, f: f64, y: f64) -> f64 {
         let tracks = &self.profile.tracks;
         let at = |z: &[f64]| match z.len() {
@@ -193,93 +193,35 @@ impl Surface for ProfileSurface {
         let x = &self.profile.x;
         let n = x.len();
         let tracks = &self.profile.tracks;
+        let d_at = |k: usize| (px + (k as f64 - centre as f64) * step * hx) - self.x0;
+        let (d_0, d_end) = (d_at(0), d_at(out.len().saturating_sub(1)));
         // Short or odd profiles (more than two tracks or tracks of another length are not
-        // built by the profile readers) take the general path.
-        if tracks.is_empty() || n < 3 || tracks.len() > 2 || tracks.iter().any(|t| t.len() != n) {
+        // built by the profile readers), and lines that leave the profile, sample by `height`.
+        let regular =
+            n >= 3 && (1..=2).contains(&tracks.len()) && tracks.iter().all(|t| t.len() == n);
+        if !(regular && d_0.min(d_end) > x[0] && d_0.max(d_end) < x[n - 1]) {
             for (k, z) in out.iter_mut().enumerate() {
                 let s = (k as f64 - centre as f64) * step;
                 *z = self.height(px + s * hx, py + s * hy);
             }
             return;
         }
-        let zl = &tracks[0][..];
-        let zr = tracks.get(1).map(|t| &t[..]);
-        let (x_first, x_last) = (x[0], x[n - 1]);
-        let d_at = |k: usize| (px + (k as f64 - centre as f64) * step * hx) - self.x0;
-        let (d_0, d_end) = (d_at(0), d_at(out.len().saturating_sub(1)));
-        if let Some(zr) = zr.filter(|_| d_0.min(d_end) > x_first && d_0.max(d_end) < x_last) {
-            // Two tracks and the whole line inside the profile (the tyres' every step): the
-            // samples' distances are monotone in k, so every one lies inside and the walked
-            // segment i keeps x[i] ≤ d < x[i + 1] without range checks (the same segment and
-            // arithmetic as `height`, hence the same values).
-            let (mut i, _, _) = self.locate(d_0);
-            for (k, z) in out.iter_mut().enumerate() {
-                let s = (k as f64 - centre as f64) * step;
-                let (xw, yw) = (px + s * hx, py + s * hy);
-                let d = xw - self.x0;
-                while d >= x[i + 1] {
-                    i += 1;
-                }
-                while d < x[i] {
-                    i -= 1;
-                }
-                let f = (d - x[i]) * self.inv_len[i];
-                let a = zl[i] + f * (zl[i + 1] - zl[i]);
-                let b = zr[i] + f * (zr[i + 1] - zr[i]);
-                let u = (yw - self.y_right) * self.inv_width;
-                *z = if u <= 0.0 {
-                    b
-                } else if u >= 1.0 {
-                    a
-                } else {
-                    b + u * (a - b)
-                };
-            }
-            return;
-        }
-        // The samples move monotonically along the profile: walk the segment index from the
-        // last one instead of locating every sample (the same segment, hence the same value
-        // as `height`, whose arithmetic this loop repeats).
-        let mut seg: Option<usize> = None;
+        // The whole line inside the profile (the tyres' every step): the samples' distances are
+        // monotone in k, so every one lies inside, and the segment i walked from the last one
+        // keeps x[i] ≤ d < x[i + 1] without range checks: the segment and the arithmetic of
+        // `height`, hence its values, without locating every sample.
+        let (mut i, _, _) = self.locate(d_0);
         for (k, z) in out.iter_mut().enumerate() {
             let s = (k as f64 - centre as f64) * step;
             let (xw, yw) = (px + s * hx, py + s * hy);
             let d = xw - self.x0;
-            let i = match seg {
-                Some(mut i) if d > x_first && d < x_last => {
-                    while i + 1 < n - 1 && d >= x[i + 1] {
-                        i += 1;
-                    }
-                    while i > 0 && d < x[i] {
-                        i -= 1;
-                    }
-                    i
-                }
-                _ => {
-                    // the first sample, and any beyond the ends: located directly
-                    let (j, f, _) = self.locate(d);
-                    *z = self.height_at(j, f, yw);
-                    seg = Some(j);
-                    continue;
-                }
-            };
-            seg = Some(i);
-            let f = (d - x[i]) * self.inv_len[i];
-            let a = zl[i] + f * (zl[i + 1] - zl[i]);
-            *z = match zr {
-                None => a,
-                Some(zr) => {
-                    let b = zr[i] + f * (zr[i + 1] - zr[i]);
-                    let u = (yw - self.y_right) * self.inv_width;
-                    if u <= 0.0 {
-                        b
-                    } else if u >= 1.0 {
-                        a
-                    } else {
-                        b + u * (a - b)
-                    }
-                }
-            };
+            while d >= x[i + 1] {
+                i += 1;
+            }
+            while d < x[i] {
+                i -= 1;
+            }
+            *z = self.height_at(i, (d - x[i]) * self.inv_len[i], yw);
         }
     }
 

@@ -121,7 +121,7 @@ impl Simulation {
         match self.snap.get(self.link_body[link]) {
             Some(b) => {
                 // a folded wheel has turned since: its offset of that time
-                let offset = match self.fold_of_link.get(link).copied().flatten() {
+                let offset = match self.fold_of_link[link] {
                     Some(k) => &self.folded[k].offset_at_forces,
                     None => &self.link_offset[link],
                 };
@@ -245,7 +245,7 @@ impl Simulation {
         (0..self.model.links.len())
             .filter(|&l| {
                 self.bodies[self.link_body[l]].kind == BodyKind::Dynamic
-                    || self.fold_of_link.get(l).copied().flatten().is_some()
+                    || self.fold_of_link[l].is_some()
             })
             .filter_map(|l| {
                 let i = self.model.links[l].inertial?;
