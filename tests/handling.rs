@@ -210,7 +210,7 @@ fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
 /// differ by C_κ r s/u and resist the yaw with C_κ s² r/(2u); the lateral force that moves to
 /// the front axle, S a_y/u², raises K by S/(u² L') (1/C_f + 1/C_r) (src/handling/bicycle.rs,
 /// C_κ from the .tir at the twin's static load). The solo tractor's ramp steer at 45 and 90
-/// km/h: the multibody's K falls by 0.155 deg/g, the closed form by 0.158 (within 4 %; 1.8 %
+/// km/h: the multibody's K falls by 0.155 deg/g, the closed form by 0.158 (within 3 %; 1.8 %
 /// measured). What is left of K beside the bicycle does not depend on the speed.
 #[test]
 fn the_understeer_gradient_falls_with_speed_as_the_twin_tyres_scrub() {
@@ -233,7 +233,7 @@ fn the_understeer_gradient_falls_with_speed_as_the_twin_tyres_scrub() {
     );
     assert!(closed > 0.1, "{closed}");
     assert!(
-        (multibody / closed - 1.0).abs() < 0.04,
+        (multibody / closed - 1.0).abs() < 0.03,
         "{multibody} vs {closed}"
     );
     // The bicycle without the scrub does not depend on the speed.
@@ -672,8 +672,8 @@ fn every_shipped_scene_loads() {
 /// QHZ1, QHZ2, QDZ6, QDZ7: on mirrored tyres they give a lateral force in proportion to the
 /// load transfer), fitted up to 0.3 m/s² (a slow ramp, 0.5 deg/s): K within 10 % of the
 /// bicycle with the twin tyres' scrub (0.967 against 0.888 deg/g, 8.9 %; with the file as
-/// shipped and the default fit, 1.227 against 0.885), the rear axle's compliance within 1 %
-/// (0.1 %) and the front's within 1.5 % (1.0 %).
+/// shipped and the default fit, 1.227 against 0.885), the rear axle's compliance within
+/// 0.3 % (0.09 % measured) and the front's within 1.5 % (1.0 %).
 #[test]
 fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle() {
     let dir = tempfile::tempdir().unwrap();
@@ -760,5 +760,5 @@ fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle(
         100.0 * front,
         100.0 * rear
     );
-    assert!(k.abs() < 0.10 && front.abs() < 0.015 && rear.abs() < 0.01);
+    assert!(k.abs() < 0.10 && front.abs() < 0.015 && rear.abs() < 0.003);
 }

@@ -346,8 +346,9 @@ fn energies_after(
 }
 
 /// A wheel folded into a fixed carrier (no dynamic body) keeps its energies: the kinetic
-/// energy ½ I_s w² and the potential energy m g z of the wheel as a body, 1e-9 relative after
-/// a 40 N m spin-up for 0.5 s.
+/// energy ½ I_s w² and the potential energy m g z of the wheel as a body, 1e-12 relative after
+/// a 40 N m spin-up for 0.5 s (2e-13 and 5e-14 measured), and the kinetic energy as the closed
+/// form (1e-12; 2e-13).
 #[test]
 fn a_wheel_folded_into_a_fixed_carrier_keeps_its_energies() {
     let dir = tempfile::tempdir().unwrap();
@@ -368,17 +369,17 @@ fn a_wheel_folded_into_a_fixed_carrier_keeps_its_energies() {
     // the world with the carrier / the wheel besides
     assert_eq!((nf, nb), (1, 2));
     // w = T t / I_s = 1 rad/s: ½ I_s w² = 10 J; −m g·z = 30 × 9.81 × 5 = 1471.5 J
-    assert!((kb - 10.0).abs() < 1e-6 * 10.0, "{kb}");
-    assert!((kf - kb).abs() < 1e-9 * kb, "{kf} vs {kb}");
-    assert!((pb - 30.0 * 9.81 * 5.0).abs() < 1e-9 * pb, "{pb}");
-    assert!((pf - pb).abs() < 1e-9 * pb, "{pf} vs {pb}");
+    assert!((kb - 10.0).abs() < 1e-12 * 10.0, "{kb}");
+    assert!((kf - kb).abs() < 1e-12 * kb, "{kf} vs {kb}");
+    assert!((pb - 30.0 * 9.81 * 5.0).abs() < 1e-12 * pb, "{pb}");
+    assert!((pf - pb).abs() < 1e-12 * pb, "{pf} vs {pb}");
 }
 
 /// A wheel folded into a kinematic carrier (moved by a prescribed lift, 0.1 m at 1 Hz) keeps
 /// the kinetic and potential energy of the wheel as a body: ½ m v² of the lift and ½ ωᵀ I ω
 /// of its spin, with the wheel's inertial frame turned 90° about x (its spin inertia on the
-/// frame's z), and m g z; after a 40 N m spin-up for 0.55 s the two mappings within 1e-8
-/// (3e-10 measured) and the closed form within 1e-3 (6e-4: the lift's speed is Rapier's
+/// frame's z), and m g z; after a 40 N m spin-up for 0.55 s the two mappings within 1e-9
+/// (3e-10 measured; the potential energy within 1e-12, 6e-14) and the closed form within 1e-3 (6e-4: the lift's speed is Rapier's
 /// step-averaged one).
 #[test]
 fn a_wheel_folded_into_a_kinematic_carrier_keeps_its_energies() {
@@ -412,6 +413,6 @@ fn a_wheel_folded_into_a_kinematic_carrier_keeps_its_energies() {
     let v: f64 = 0.2 * std::f64::consts::PI * (1.1 * std::f64::consts::PI).cos();
     let want = 12.1 + 0.5 * 30.0 * v * v;
     assert!((kf / want - 1.0).abs() < 1e-3, "{kf} vs {want}");
-    assert!((kf / kb - 1.0).abs() < 1e-8, "{kf} vs {kb}");
-    assert!((pf / pb - 1.0).abs() < 1e-9, "{pf} vs {pb}");
+    assert!((kf / kb - 1.0).abs() < 1e-9, "{kf} vs {kb}");
+    assert!((pf / pb - 1.0).abs() < 1e-12, "{pf} vs {pb}");
 }

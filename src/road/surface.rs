@@ -326,15 +326,30 @@ mod tests {
 
     #[test]
     fn the_bound_along_a_line_holds_every_height_on_it() {
-        // max_height_along bounds the height at 2000 points of each line, on both tracks,
+        // max_height_along is the highest sample of the segments each line touches (the
+        // bound's design), and bounds the height at 2000 points of each line, on both tracks,
         // between them, across the profile's ends.
         let x: Vec<f64> = (0..200).map(|i| i as f64 * 0.05).collect();
         let zl: Vec<f64> = x.iter().map(|v| (3.0 * v).sin() * 0.01).collect();
         let zr: Vec<f64> = x.iter().map(|v| (2.0 * v).cos() * 0.02).collect();
+        // The bound it should be: the highest sample of either track over the segments from
+        // the one holding the line's lowest x to the one after its highest (held at the ends).
+        let expected = |d0: f64, d1: f64| {
+            let seg = |d: f64| {
+                x.iter()
+                    .rposition(|&xi| xi <= d)
+                    .unwrap_or(0)
+                    .min(x.len() - 2)
+            };
+            let (i0, i1) = (seg(d0.min(d1)), seg(d0.max(d1)) + 1);
+            (i0..=i1)
+                .map(|i| zl[i].max(zr[i]))
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
         let s = ProfileSurface::new(
             Profile {
-                x,
-                tracks: vec![zl, zr],
+                x: x.clone(),
+                tracks: vec![zl.clone(), zr.clone()],
             },
             -3.0,
             1.0,
@@ -348,16 +363,17 @@ mod tests {
             ((8.0, 0.0), (1.0, 0.0), -0.1, 5.0),
         ] {
             let bound = s.max_height_along(p, h, s0, s1);
+            // x0 = −3 m
+            let want = expected(p.0 + s0 * h.0 + 3.0, p.0 + s1 * h.0 + 3.0);
+            // the highest sample of the touched segments, to the slack
+            assert!((bound - want).abs() < 2e-9, "{p:?}: {bound} against {want}");
             let top = (0..=2000)
                 .map(|k| {
                     let t = s0 + (s1 - s0) * k as f64 / 2000.0;
                     s.height(p.0 + t * h.0, p.1 + t * h.1)
                 })
                 .fold(f64::NEG_INFINITY, f64::max);
-            assert!(
-                bound >= top && bound < top + 0.02,
-                "{p:?}: {bound} against {top}"
-            );
+            assert!(bound >= top, "{p:?}: {bound} against {top}");
         }
         // Along a whole track the bound is its highest sample (with the slack).
         let b = s.max_height_along((-3.0, -1.0), (1.0, 0.0), 0.0, 9.95);
