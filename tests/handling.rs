@@ -167,13 +167,16 @@ fn solo_rigid_ramp() -> (Scene, VehicleParts, RampSteer) {
 /// to 1 m/s²: each axle's cornering compliance (its mean slip angle per lateral acceleration)
 /// against the linear bicycle model built from the same model (static loads by the lever rule,
 /// the .tir's cornering stiffness and pneumatic trail at those loads, the twin tyres' scrub
-/// from their slip stiffness): within 3 % (front +2.2 %, rear −1.6 % measured; without the
-/// scrub +2.9 % and −2.0 %; the multibody also has load transfer, camber from roll, the yaw
-/// moments of the rolling resistance under load transfer, which the bicycle lacks). The
-/// understeer gradient itself, the difference of the two compliances (10.7 − 9.5 deg/g), is
-/// 1.23 deg/g against the bicycle's 0.88 (0.77 without the scrub): docs/handling.md explains
-/// why no 5 % bound on it can hold for a nearly neutral truck; here it must at least be
-/// understeer and below the front compliance.
+/// from their slip stiffness and their load split from the slope of the rolling radius, with
+/// the drive axle's roll measured in the run): within 2.5 % (front +1.8 %, rear −1.4 %
+/// measured; with the scrub alone +2.2 % and −1.6 %, without either +2.9 % and −2.0 %; the
+/// multibody also has camber from roll and the yaw moments of the rolling resistance under
+/// load transfer, which the bicycle lacks). The understeer gradient itself, the difference of
+/// the two compliances (10.7 − 9.5 deg/g), is 1.23 deg/g against the bicycle's 0.94 (0.77
+/// with neither twin term): docs/handling.md takes the difference apart term by term, and
+/// `without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle` brings it
+/// within 5 % where the bicycle's assumptions hold; here it must at least be understeer and
+/// below the front compliance.
 #[test]
 fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
     let (scene, parts, ramp) = solo_rigid_ramp();
@@ -183,20 +186,20 @@ fn ramp_steer_matches_the_bicycle_model_axle_by_axle() {
     assert!(
         rel(
             u.front_compliance_deg_g,
-            u.bicycle_scrub_front_compliance_deg_g
-        ) < 0.03,
+            u.bicycle_split_front_compliance_deg_g
+        ) < 0.025,
         "front {} vs {}",
         u.front_compliance_deg_g,
-        u.bicycle_scrub_front_compliance_deg_g
+        u.bicycle_split_front_compliance_deg_g
     );
     assert!(
         rel(
             u.rear_compliance_deg_g,
-            u.bicycle_scrub_rear_compliance_deg_g
-        ) < 0.03,
+            u.bicycle_split_rear_compliance_deg_g
+        ) < 0.025,
         "rear {} vs {}",
         u.rear_compliance_deg_g,
-        u.bicycle_scrub_rear_compliance_deg_g
+        u.bicycle_split_rear_compliance_deg_g
     );
     assert!(
         u.understeer_gradient_deg_g > 0.0
@@ -670,10 +673,17 @@ fn every_shipped_scene_loads() {
 /// (PKY3, PHY3, PVY3, PVY4, PDY3, PEY3, PEY4 and the aligning moment's QBZ4, QBZ5, QDZ3, QDZ4,
 /// QDZ8, QDZ9, QEZ5, QHZ3, QHZ4) and offsets (ply steer and conicity PHY1, PHY2, PVY1, PVY2,
 /// QHZ1, QHZ2, QDZ6, QDZ7: on mirrored tyres they give a lateral force in proportion to the
-/// load transfer), fitted up to 0.3 m/s² (a slow ramp, 0.5 deg/s): K within 10 % of the
-/// bicycle with the twin tyres' scrub (0.967 against 0.888 deg/g, 8.9 %; with the file as
-/// shipped and the default fit, 1.227 against 0.885), the rear axle's compliance within
-/// 0.3 % (0.09 % measured) and the front's within 1.5 % (1.0 %).
+/// load transfer), fitted up to 0.3 m/s² (a slow ramp, 0.5 deg/s), against the bicycle with
+/// the twin tyres' scrub and their load split (the drive axle's roll measured in the run):
+/// K within 4 % (0.967 against 0.943 deg/g, 2.6 %; with the file as shipped and the default
+/// fit, 1.227 against 0.942), the front axle's compliance within 1 % (0.7 %) and the rear's
+/// within 0.5 % (0.3 %).
+///
+/// Then the same file with a load-independent rolling radius (DREFF = FREFF = 0: the twins'
+/// load split has no radius difference to act on): K falls by the split's closed form within
+/// 4 % (0.0559 against 0.0547 deg/g, 2.1 %) and stays within 4 % of the bicycle, which now
+/// has no split (0.911 against 0.888, 2.6 %) — the 5 % where the bicycle's
+/// assumptions hold.
 #[test]
 fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle() {
     let dir = tempfile::tempdir().unwrap();
@@ -705,30 +715,25 @@ fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle(
     )
     .unwrap();
     let tir = dir.path().join("urdf/tyres/CityBus_Pac02Tire.tir");
-    let zero = [
-        "QSY1", "PKY3", "PHY3", "PVY3", "PVY4", "PDY3", "PEY3", "PEY4", "QBZ4", "QBZ5", "QDZ3",
-        "QDZ4", "QDZ8", "QDZ9", "QEZ5", "QHZ3", "QHZ4", "PHY1", "PHY2", "PVY1", "PVY2", "QHZ1",
-        "QHZ2", "QDZ6", "QDZ7",
-    ];
-    let mut hits = 0;
-    let text: String = std::fs::read_to_string(&tir)
-        .unwrap()
-        .lines()
-        .map(|line| {
-            let key = line.split('=').next().unwrap_or("").trim();
-            if zero.contains(&key) {
-                hits += 1;
-                let comment = line.find('$').map(|i| &line[i..]).unwrap_or("");
-                format!("{key} = 0 {comment}\n")
-            } else {
-                format!("{line}\n")
-            }
-        })
-        .collect();
-    assert_eq!(hits, zero.len());
-    std::fs::write(&tir, text).unwrap();
-    let scene = Scene::load(&dir.path().join("scenes/handling_solo_rigid.toml")).unwrap();
-    let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+    let strip = |zero: &[&str]| {
+        let mut hits = 0;
+        let text: String = std::fs::read_to_string(&tir)
+            .unwrap()
+            .lines()
+            .map(|line| {
+                let key = line.split('=').next().unwrap_or("").trim();
+                if zero.contains(&key) {
+                    hits += 1;
+                    let comment = line.find('$').map(|i| &line[i..]).unwrap_or("");
+                    format!("{key} = 0 {comment}\n")
+                } else {
+                    format!("{line}\n")
+                }
+            })
+            .collect();
+        assert_eq!(hits, zero.len());
+        std::fs::write(&tir, text).unwrap();
+    };
     let ramp = RampSteer {
         rate_rad_s: 0.5f64.to_radians(),
         start_s: 3.0,
@@ -736,29 +741,61 @@ fn without_rolling_resistance_camber_and_offsets_the_gradient_nears_the_bicycle(
         max_ay_m_s2: 0.3,
         servo: Servo::default(),
     };
-    let (_, u) = ramp_steer(&scene, &parts, &ramp, &mut |_| {}).unwrap();
+    let run = || {
+        let scene = Scene::load(&dir.path().join("scenes/handling_solo_rigid.toml")).unwrap();
+        let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+        ramp_steer(&scene, &parts, &ramp, &mut |_| {}).unwrap().1
+    };
     let rel = |a: f64, b: f64| a / b - 1.0;
+    strip(&[
+        "QSY1", "PKY3", "PHY3", "PVY3", "PVY4", "PDY3", "PEY3", "PEY4", "QBZ4", "QBZ5", "QDZ3",
+        "QDZ4", "QDZ8", "QDZ9", "QEZ5", "QHZ3", "QHZ4", "PHY1", "PHY2", "PVY1", "PVY2", "QHZ1",
+        "QHZ2", "QDZ6", "QDZ7",
+    ]);
+    let u = run();
     let (k, front, rear) = (
         rel(
             u.understeer_gradient_deg_g,
-            u.bicycle_scrub_understeer_gradient_deg_g,
+            u.bicycle_split_understeer_gradient_deg_g,
         ),
         rel(
             u.front_compliance_deg_g,
-            u.bicycle_scrub_front_compliance_deg_g,
+            u.bicycle_split_front_compliance_deg_g,
         ),
         rel(
             u.rear_compliance_deg_g,
-            u.bicycle_scrub_rear_compliance_deg_g,
+            u.bicycle_split_rear_compliance_deg_g,
         ),
     );
     println!(
         "K {:.4} against {:.4} ({:+.1} %), front {:+.2} %, rear {:+.2} %",
         u.understeer_gradient_deg_g,
-        u.bicycle_scrub_understeer_gradient_deg_g,
+        u.bicycle_split_understeer_gradient_deg_g,
         100.0 * k,
         100.0 * front,
         100.0 * rear
     );
-    assert!(k.abs() < 0.10 && front.abs() < 0.015 && rear.abs() < 0.003);
+    assert!(k.abs() < 0.04 && front.abs() < 0.01 && rear.abs() < 0.005);
+    // The rolling radius without its load dependence.
+    strip(&["DREFF", "FREFF"]);
+    let v = run();
+    let split =
+        u.bicycle_split_understeer_gradient_deg_g - u.bicycle_scrub_understeer_gradient_deg_g;
+    let fall = u.understeer_gradient_deg_g - v.understeer_gradient_deg_g;
+    let k_v = rel(
+        v.understeer_gradient_deg_g,
+        v.bicycle_split_understeer_gradient_deg_g,
+    );
+    println!(
+        "K falls by {fall:.4} (split {split:.4}, {:+.1} %) to {:.4} against {:.4} ({:+.1} %)",
+        100.0 * rel(fall, split),
+        v.understeer_gradient_deg_g,
+        v.bicycle_split_understeer_gradient_deg_g,
+        100.0 * k_v
+    );
+    assert_eq!(
+        v.bicycle_split_understeer_gradient_deg_g,
+        v.bicycle_scrub_understeer_gradient_deg_g
+    );
+    assert!(rel(fall, split).abs() < 0.04 && k_v.abs() < 0.04);
 }

@@ -553,22 +553,26 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
             u.understeer_gradient_deg_g,
             u.bicycle_understeer_gradient_deg_g,
             u.bicycle_scrub_understeer_gradient_deg_g,
+            u.bicycle_split_understeer_gradient_deg_g,
         ),
         (
             "front axle cornering compliance (deg/g)",
             u.front_compliance_deg_g,
             u.bicycle_front_compliance_deg_g,
             u.bicycle_scrub_front_compliance_deg_g,
+            u.bicycle_split_front_compliance_deg_g,
         ),
         (
             "rear axle cornering compliance (deg/g)",
             u.rear_compliance_deg_g,
             u.bicycle_rear_compliance_deg_g,
             u.bicycle_scrub_rear_compliance_deg_g,
+            u.bicycle_split_rear_compliance_deg_g,
         ),
         (
             "steering-wheel gradient (deg/g)",
             u.steering_wheel_gradient_deg_g,
+            f64::NAN,
             f64::NAN,
             f64::NAN,
         ),
@@ -577,10 +581,19 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
             u.steering_ratio,
             f64::NAN,
             f64::NAN,
+            f64::NAN,
         ),
         (
             "rear axle steer (deg/g)",
             u.rear_axle_steer_deg_g,
+            f64::NAN,
+            f64::NAN,
+            f64::NAN,
+        ),
+        (
+            "rear axle roll relative to the road (deg/g)",
+            u.axle_roll_gradients_deg_g[1],
+            f64::NAN,
             f64::NAN,
             f64::NAN,
         ),
@@ -589,17 +602,20 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
             u.roll_gradient_deg_g,
             f64::NAN,
             f64::NAN,
+            f64::NAN,
         ),
         (
             "steering-wheel torque (N m/g)",
             u.steering_torque_n_m_g,
             f64::NAN,
             f64::NAN,
+            f64::NAN,
         ),
     ];
     // bicycle: cornering stiffnesses and trails alone; bicycle_dual_scrub: with the twin
-    // tyres' scrub moment at the run's speed (src/handling/bicycle.rs)
-    println!("figure,multibody,bicycle,bicycle_dual_scrub");
+    // tyres' scrub moment at the run's speed; bicycle_dual_split: also the twins' load split on
+    // the axle rolling as measured in the run (src/handling/bicycle.rs)
+    println!("figure,multibody,bicycle,bicycle_dual_scrub,bicycle_dual_split");
     let cell = |x: f64| {
         if x.is_nan() {
             String::new()
@@ -607,8 +623,8 @@ fn understeer(a: &UndersteerArgs) -> Result<()> {
             format!("{x:.5}")
         }
     };
-    for (name, m, b, s) in rows {
-        println!("{name},{m:.5},{},{}", cell(b), cell(s));
+    for (name, m, b, s, p) in rows {
+        println!("{name},{m:.5},{},{},{}", cell(b), cell(s), cell(p));
     }
     if let Some(dir) = &a.out {
         let (csv, json) = (dir.join("ramp.csv"), dir.join("understeer.json"));

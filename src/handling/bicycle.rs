@@ -21,12 +21,23 @@ use realfft::num_complex::Complex64;
 /// C_κ s² r/(2u) against the turn; S = Σ over the pairs of C_κ s²/2, C_κ the longitudinal slip
 /// stiffness of one tyre at its static load.
 ///
+/// −P φ a_y is the yaw moment of twin tyres on an axle that rolls by φ a_y relative to the road
+/// (φ its roll gradient, rad/(m/s²), positive in a left turn when the right-hand side goes
+/// down): a pair's two deflections differ by φ a_y s, their effective rolling radii by
+/// R_e' φ a_y s (R_e' = −dR_e/dρ of the .tir's rolling-radius law), so at one wheel speed their
+/// slip ratios differ by R_e' φ a_y s/R_e and their longitudinal forces by C_κ times that: the
+/// tyre nearer the turn's outside, the more deflected one, rolls on the smaller radius and
+/// brakes. P = Σ over the axle's pairs of C_κ s² R_e'/(2 R_e) at the static load. The roll
+/// gradient is the vehicle's (roll stiffness and load transfer), which this model does not
+/// have: the ramp steer measures it ([`Bicycle::axle_compliances_with`]).
+///
 /// Steady state: δ = L/R + K a_y with the understeer gradient
 /// K = m/L' · ((b + t_r)/C_f − (a − t_f)/C_r), L' = a − t_f + b + t_r, without the scrub; each
 /// axle's slip angle per lateral acceleration (its cornering compliance) is
 /// D_f = m (b + t_r)/(L' C_f), D_r = m (a − t_f)/(L' C_r), K = D_f − D_r. The scrub shifts
 /// S/u² of lateral force per a_y to the front axle (D_f + S/(u² L' C_f), D_r − S/(u² L' C_r)):
-/// the gradient at speed u is K + S/(u² L') (1/C_f + 1/C_r).
+/// the gradient at speed u is K + S/(u² L') (1/C_f + 1/C_r). The twins' load split shifts
+/// P_f φ_f + P_r φ_r more per a_y the same way.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Bicycle {
     /// Mass, kg.
@@ -48,6 +59,11 @@ pub struct Bicycle {
     /// The twin tyres' scrub coefficient S = Σ C_κ s²/2 over the pairs, N m² (0 without
     /// twins).
     pub dual_scrub_n_m2: f64,
+    /// The twin tyres' load-split coefficient P = Σ C_κ s² R_e'/(2 R_e) of the front axle's
+    /// pairs, N m/rad (0 without twins).
+    pub dual_split_front_n_m: f64,
+    /// The same of the rear axle's pairs, N m/rad.
+    pub dual_split_rear_n_m: f64,
 }
 
 impl Bicycle {
@@ -69,12 +85,23 @@ impl Bicycle {
     /// Cornering compliances (D_f, D_r) at forward speed `u` (m/s), with the twin tyres'
     /// scrub, rad/(m/s²).
     pub fn axle_compliances_at(&self, u: f64) -> (f64, f64) {
+        self.axle_compliances_with(u, [0.0, 0.0])
+    }
+
+    /// Cornering compliances (D_f, D_r) at forward speed `u` (m/s) with the twin tyres' scrub
+    /// and their load split on axles rolling by `roll_gradients` = [φ_f, φ_r] relative to the
+    /// road (rad/(m/s²), positive: the right-hand side down in a left turn), rad/(m/s²).
+    pub fn axle_compliances_with(&self, u: f64, roll_gradients: [f64; 2]) -> (f64, f64) {
         let l = self.effective_wheelbase();
-        let shift = if self.dual_scrub_n_m2 == 0.0 {
+        let scrub = if self.dual_scrub_n_m2 == 0.0 {
             0.0
         } else {
             self.dual_scrub_n_m2 / (u * u)
         };
+        let split = |p: f64, phi: f64| if p == 0.0 { 0.0 } else { p * phi };
+        let shift = scrub
+            + split(self.dual_split_front_n_m, roll_gradients[0])
+            + split(self.dual_split_rear_n_m, roll_gradients[1]);
         (
             (self.mass_kg * (self.b_m + self.tr_m) + shift) / (l * self.cf_n_rad),
             (self.mass_kg * (self.a_m - self.tf_m) - shift) / (l * self.cr_n_rad),
@@ -95,12 +122,20 @@ impl Bicycle {
         df - dr
     }
 
+    /// The understeer gradient at forward speed `u` (m/s) with the twin tyres' scrub and their
+    /// load split on axles rolling by `roll_gradients` (rad/(m/s²)), rad/(m/s²).
+    pub fn understeer_gradient_with(&self, u: f64, roll_gradients: [f64; 2]) -> f64 {
+        let (df, dr) = self.axle_compliances_with(u, roll_gradients);
+        df - dr
+    }
+
     /// Steady-state yaw-rate gain r/δ = u/(L + K(u) u²) at forward speed `u` (m/s), 1/s.
     pub fn yaw_rate_gain(&self, u: f64) -> f64 {
         u / (self.wheelbase() + self.understeer_gradient_at(u) * u * u)
     }
 
-    /// The yaw-rate response r/δ (1/s) at frequency `f_hz` and forward speed `u` (m/s).
+    /// The yaw-rate response r/δ (1/s) at frequency `f_hz` and forward speed `u` (m/s), with
+    /// the scrub (the load split needs the roll, which this model does not have).
     pub fn yaw_rate_response(&self, u: f64, f_hz: f64) -> Complex64 {
         let s = Complex64::new(0.0, std::f64::consts::TAU * f_hz);
         let (m, iz, a, b) = (self.mass_kg, self.yaw_inertia_kg_m2, self.a_m, self.b_m);
@@ -123,8 +158,9 @@ impl Bicycle {
     /// equally by the axle's contacts (a twin tyre is two); each axle's cornering stiffness
     /// and pneumatic trail from its tyre files at that load (slope of F_y and M_z at zero slip
     /// angle, no camber, free rolling at `speed_m_s`); each twin pair's scrub from its tyre's
-    /// slip stiffness C_κ at that load (slope of F_x at zero slip ratio). Fails unless there
-    /// are exactly two axles.
+    /// slip stiffness C_κ at that load (slope of F_x at zero slip ratio) and its load split
+    /// from the slope R_e' of the effective rolling radius at the static deflection. Fails
+    /// unless there are exactly two axles.
     pub fn from_model(model: &Model, gravity: f64, speed_m_s: f64) -> Result<Bicycle> {
         let poses = model.design_poses();
         let (mut m, mut mx, mut my) = (0.0, 0.0, 0.0);
@@ -182,6 +218,7 @@ impl Bicycle {
         let mut c = [0.0; 2];
         let mut t = [0.0; 2];
         let mut scrub = 0.0;
+        let mut split = [0.0; 2];
         for (k, (_, tyres)) in axles.iter().enumerate() {
             let contacts: Vec<(&crate::model::tyre_params::TyreParams, f64)> = tyres
                 .iter()
@@ -207,6 +244,7 @@ impl Bicycle {
                     let aft = crate::tyres::curve::point(p, fz, 0.0, -dk, 0.0, speed_m_s);
                     let c_kappa = (fore.fx_n - aft.fx_n) / (2.0 * dk);
                     scrub += c_kappa.abs() * twin * twin / 2.0;
+                    split[k] += c_kappa.abs() * twin * twin / 2.0 * radius_slope(p, fz, speed_m_s);
                 }
             }
             // ISO-W: F_y = −C α for a positive slip angle; the trail t = −M_z/F_y.
@@ -223,8 +261,29 @@ impl Bicycle {
             tf_m: t[0],
             tr_m: t[1],
             dual_scrub_n_m2: scrub,
+            dual_split_front_n_m: split[0],
+            dual_split_rear_n_m: split[1],
         })
     }
+}
+
+/// R_e'/R_e = −(dR_e/dρ)/R_e at load `fz` (N), free rolling at `speed` (m/s): how fast the
+/// .tir's effective rolling radius falls with the deflection, relative (central difference of
+/// 1e-5 m), 1/m.
+fn radius_slope(p: &crate::model::tyre_params::TyreParams, fz: f64, speed: f64) -> f64 {
+    use crate::elements::tyre::{mf52, vertical};
+    let rho = vertical::deflection_at(p, fz);
+    let cz = p.vertical_stiffness();
+    let re = |rho: f64| {
+        // the spin of free rolling at this radius (Q_V1's speed term), two fixed-point passes
+        let mut r = p.c.unloaded_radius;
+        for _ in 0..2 {
+            r = mf52::rolling_radius(&p.c, cz, rho, speed / r);
+        }
+        r
+    };
+    let h = 1e-5;
+    -(re(rho + h) - re(rho - h)) / (2.0 * h) / re(rho)
 }
 
 #[cfg(test)]
@@ -242,6 +301,8 @@ mod tests {
             tf_m: 0.05,
             tr_m: 0.04,
             dual_scrub_n_m2: 0.0,
+            dual_split_front_n_m: 0.0,
+            dual_split_rear_n_m: 0.0,
         }
     }
 
@@ -288,5 +349,55 @@ mod tests {
             b.understeer_gradient_at(f64::INFINITY),
             b.understeer_gradient()
         );
+    }
+
+    /// The load split's radius slope is the derivative of the .tir's rolling-radius law,
+    /// R_e = R_Ω − ρ0 (D atan(B ρ/ρ0) + F ρ/ρ0), ρ0 = Fz0/Cz: −dR_e/dρ = D B/(1 + (B ρ/ρ0)²) + F,
+    /// at the deflection of a twin tyre's static load (no Q_V1 in the file, so R_Ω = R0 Q_RE0).
+    #[test]
+    fn the_radius_slope_is_the_rolling_radius_laws_derivative() {
+        use crate::elements::tyre::{mf52, vertical};
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("urdf/tyres/CityBus_Pac02Tire.tir");
+        let p = crate::model::tyre_params::TyreParams::read(&path).unwrap();
+        let c = &p.c;
+        assert_eq!(c.q_v1, 0.0);
+        for fz in [10e3, 28e3, 45e3] {
+            let rho = vertical::deflection_at(&p, fz);
+            let rho0 = c.fnomin / p.vertical_stiffness();
+            let x = c.breff * rho / rho0;
+            let slope = c.dreff * c.breff / (1.0 + x * x) + c.freff;
+            let re = mf52::rolling_radius(c, p.vertical_stiffness(), rho, 0.0);
+            let got = radius_slope(&p, fz, 16.7);
+            // the central difference's truncation: 1.7e-7 at 10 kN, where the curve bends most
+            assert!(
+                (got / (slope / re) - 1.0).abs() < 5e-7,
+                "{fz}: {got} vs {}",
+                slope / re
+            );
+        }
+    }
+
+    /// The load split adds P φ/L' (1/C_f + 1/C_r) to K for an axle rolling by φ per a_y, the
+    /// front's and the rear's alike, and nothing at zero roll.
+    #[test]
+    fn the_load_split_shifts_the_gradient_as_the_scrub_does() {
+        let b = Bicycle {
+            dual_scrub_n_m2: 2.6e4,
+            dual_split_front_n_m: 3.0e3,
+            dual_split_rear_n_m: 1.2e4,
+            ..truck()
+        };
+        let l = b.a_m - b.tf_m + b.b_m + b.tr_m;
+        let lever = (1.0 / b.cf_n_rad + 1.0 / b.cr_n_rad) / l;
+        let u = 16.0;
+        assert_eq!(
+            b.understeer_gradient_with(u, [0.0, 0.0]),
+            b.understeer_gradient_at(u)
+        );
+        let phi = [0.002, 0.0045];
+        let k = b.understeer_gradient_with(u, phi) - b.understeer_gradient_at(u);
+        let want = (3.0e3 * phi[0] + 1.2e4 * phi[1]) * lever;
+        assert!((k / want - 1.0).abs() < 1e-12, "{k} vs {want}");
     }
 }

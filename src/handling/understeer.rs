@@ -78,6 +78,18 @@ pub struct Understeer {
     pub bicycle_scrub_front_compliance_deg_g: f64,
     /// Its rear compliance with the scrub, deg/g.
     pub bicycle_scrub_rear_compliance_deg_g: f64,
+    /// The front and rear axles' roll relative to the road per g, deg/g (positive: the
+    /// right-hand side down; the front's as the knuckles' mean roll, which on a steered axle
+    /// includes their steer camber, the rear's as the rear axle link's; 0 without one): what
+    /// the twin tyres' load split takes from the run.
+    pub axle_roll_gradients_deg_g: [f64; 2],
+    /// The bicycle model's K with the scrub and the twin tyres' load split at the run's axle
+    /// roll gradients, deg/g.
+    pub bicycle_split_understeer_gradient_deg_g: f64,
+    /// Its front compliance, deg/g.
+    pub bicycle_split_front_compliance_deg_g: f64,
+    /// Its rear compliance, deg/g.
+    pub bicycle_split_rear_compliance_deg_g: f64,
     /// The bicycle model itself (mass, inertia, axle positions, cornering stiffnesses, trails).
     pub bicycle: Option<Bicycle>,
 }
@@ -142,10 +154,11 @@ pub fn understeer(
     let kr = c("knuckle_right_yaw_rad")?;
     let sw = c("steering_wheel_rad")?;
     let roll = c("body_roll_rad")?;
-    let rear = match parts.rear_axle {
-        Some(_) => c("rear_axle_yaw_rad")?,
-        None => vec![0.0; t.len()],
+    let (rear, rear_roll) = match parts.rear_axle {
+        Some(_) => (c("rear_axle_yaw_rad")?, c("rear_axle_roll_rad")?),
+        None => (vec![0.0; t.len()], vec![0.0; t.len()]),
     };
+    let (kl_roll, kr_roll) = (c("knuckle_left_roll_rad")?, c("knuckle_right_roll_rad")?);
     let slip = |n: &str| c(&format!("tyre_{n}_slip_angle_rad"));
     let (sfl, sfr, srl, srr) = (
         slip("front_left")?,
@@ -194,6 +207,30 @@ pub fn understeer(
             b.axle_compliances_at(speed),
         )
     });
+    // Relative to the road (flat under a ramp steer): the body's roll plus the axle's relative
+    // to the body (small angles).
+    let body_roll = |i: usize| roll[i] - roll[i0];
+    let axle_roll = [
+        slope(
+            &ay,
+            &series(&|i| {
+                body_roll(i) + 0.5 * (kl_roll[i] + kr_roll[i] - kl_roll[i0] - kr_roll[i0])
+            }),
+        ),
+        match parts.rear_axle {
+            Some(_) => slope(
+                &ay,
+                &series(&|i| body_roll(i) + rear_roll[i] - rear_roll[i0]),
+            ),
+            None => 0.0,
+        },
+    ];
+    let split = bicycle.map(|b| {
+        (
+            b.understeer_gradient_with(speed, axle_roll),
+            b.axle_compliances_with(speed, axle_roll),
+        )
+    });
     Ok(Understeer {
         samples: pick.len(),
         ay_range_m_s2: [
@@ -218,6 +255,10 @@ pub fn understeer(
         bicycle_scrub_understeer_gradient_deg_g: scrub.map(|b| deg_g(b.0, g)).unwrap_or(f64::NAN),
         bicycle_scrub_front_compliance_deg_g: scrub.map(|b| deg_g(b.1 .0, g)).unwrap_or(f64::NAN),
         bicycle_scrub_rear_compliance_deg_g: scrub.map(|b| deg_g(b.1 .1, g)).unwrap_or(f64::NAN),
+        axle_roll_gradients_deg_g: axle_roll.map(|x| deg_g(x, g)),
+        bicycle_split_understeer_gradient_deg_g: split.map(|b| deg_g(b.0, g)).unwrap_or(f64::NAN),
+        bicycle_split_front_compliance_deg_g: split.map(|b| deg_g(b.1 .0, g)).unwrap_or(f64::NAN),
+        bicycle_split_rear_compliance_deg_g: split.map(|b| deg_g(b.1 .1, g)).unwrap_or(f64::NAN),
         bicycle,
     })
 }
