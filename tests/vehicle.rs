@@ -176,7 +176,9 @@ fn axle_loads_match_the_statics() {
 }
 
 /// Halving the step changes the cab's ISO 2631-1 weighted r.m.s. (B-pillar vertical, 80 km/h,
-/// class-C road) by less than 1 %: the figure is converged in the step at the scenes' 1 ms. The
+/// class-C road) by less than 0.2 % (the issue asks 1 %; 0.04 % measured over these 8 s, 0.02 %
+/// over the scene's 60 s; 0.7 % with the forces evaluated at the step's start): the figure is
+/// converged in the step at the scene's 1 ms with `force_evaluation = "predicted"`. The
 /// scene's four closure-gap probes stay below 1e-5 m after the first 0.1 s at both steps.
 #[test]
 fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
@@ -210,7 +212,7 @@ fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     let b = figure(&scene);
     println!("B-pillar z weighted r.m.s.: {a:.5} m/s² at 1 ms, {b:.5} at 0.5 ms");
     assert!(a > 0.05, "{a}");
-    assert!((a / b - 1.0).abs() < 0.01, "{a} vs {b}");
+    assert!((a / b - 1.0).abs() < 0.002, "{a} vs {b}");
 }
 
 /// `model check` lists the subsystems (one per xacro file), the elements with their kinds and
@@ -547,4 +549,38 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
             assert!((c_wheel / 12e3 - 1.0).abs() < 5e-4, "{c_wheel}");
         }
     }
+}
+
+/// The ride scenes keep their lane: the rigid variant on the class-C road for 15 s with its
+/// pure-pursuit driver on the straight lane y = 0 stays within 6 cm (the cab's lateral
+/// position; 5.1 cm measured, as over the scene's 65 s), while the same truck with the steering wheel held
+/// at its centre by the same grip (a servo of 200 N m/rad, 2 N m s/rad to 0) wanders off by
+/// more than a metre (4.0 m; 10.7 m after 25 s) — beyond its road's two tracks, where the
+/// road has no roll left to excite it.
+#[test]
+fn the_ride_driver_keeps_the_truck_on_its_road() {
+    use truckdyn::scene::file::InputSection;
+    use truckdyn::sim::signal::Signal;
+    let mut scene = Scene::load(&common::repo("scenes/ride_rough_rigid.toml")).unwrap();
+    scene.spec.run.duration_s = 15.0;
+    scene.spec.comfort = None;
+    let wander = |scene: &Scene| {
+        let rec = scene.run(&mut |_| {}).unwrap();
+        rec.column("cab_y_m")
+            .unwrap()
+            .iter()
+            .fold(0.0f64, |m, y| m.max(y.abs()))
+    };
+    let kept = wander(&scene);
+    scene.spec.driver = None;
+    scene.spec.inputs.push(InputSection::JointServo {
+        joint: "steering_wheel".into(),
+        signal: Signal::Constant { value: 0.0 },
+        stiffness: 200.0,
+        damping: 2.0,
+    });
+    let held = wander(&scene);
+    println!("largest lateral excursion: {kept:.4} m with the driver, {held:.3} m without");
+    assert!(kept < 0.06, "{kept}");
+    assert!(held > 1.0, "{held}");
 }

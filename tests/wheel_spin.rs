@@ -170,10 +170,10 @@ fn a_folded_wheel_precesses_like_a_gyroscope() {
 
 /// The tractor-semitrailer's rough-road ride (IFS, class C at 80 km/h, 25 s) with its ten
 /// wheels folded against the same run with them as bodies: every comfort figure of the cab
-/// points and the seat within 0.6 % (at most 0.31 % measured, lateral figures above 4 Hz).
-/// For scale, halving the step moves the B-pillar's vertical r.m.s. 0.7 % and the solver's
-/// settings move the cab floor's lateral figure 1–2 %: the two mappings agree within the
-/// solver's own accuracy.
+/// points and the seat within 0.6 % (at most 0.47 % measured, the cab floor rear's lateral
+/// figure above 4 Hz). For scale, the cab floor's lateral figures at the scene's 1 ms are
+/// 0.6–1.6 % from their values at 0.25 ms (docs/vehicle.md): the two mappings agree within
+/// the step's own accuracy.
 #[test]
 fn folded_wheels_ride_as_wheel_bodies() {
     use truckdyn::sim::WheelMode;

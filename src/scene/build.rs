@@ -165,6 +165,7 @@ impl Scene {
             warmstart_joints: s.warmstart_joints,
             impulse_joints: s.impulse_joints.clone(),
             wheels: s.wheels,
+            force_evaluation: s.force_evaluation,
             ..SolverSettings::default()
         };
         for (i, n) in s.impulse_joints.iter().enumerate() {

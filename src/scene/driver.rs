@@ -1,4 +1,5 @@
-//! A scene's `[driver]`: its path (a lane change or an ISO 3888 cone track's centre line) and
+//! A scene's `[driver]`: its path (a straight lane, a lane change or an ISO 3888 cone track's
+//! centre line) and
 //! the path-following driver with its steering law, checked.
 
 use super::Scene;
@@ -12,6 +13,15 @@ impl Scene {
     ) -> Result<Box<dyn crate::sim::driver::Path>> {
         use super::file::PathSection;
         Ok(match section {
+            PathSection::Straight { y_m } => {
+                if !y_m.is_finite() {
+                    return Err(self.err(
+                        "driver.path",
+                        format!("a straight lane needs a finite y_m (got {y_m})"),
+                    ));
+                }
+                Box::new(crate::sim::driver::Straight { y_m: *y_m })
+            }
             PathSection::LaneChange {
                 start_m,
                 offset_m,

@@ -111,6 +111,12 @@ pub struct DriverSection {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum PathSection {
+    /// A straight lane along world x (a ride run's lane keeping).
+    Straight {
+        /// Its lateral position, m (positive left; default 0).
+        #[serde(default)]
+        y_m: f64,
+    },
     /// A single or double lane change along world x (half-cosine transitions).
     LaneChange {
         /// Where the first transition starts, m (world x).
@@ -353,6 +359,10 @@ pub struct SolverSection {
     /// integrated beside Rapier (src/sim/wheel_spin.rs).
     #[serde(default)]
     pub wheels: crate::sim::WheelMode,
+    /// `step_start` (default) or `predicted`: when in the step the force elements see the
+    /// bodies (src/sim/settings.rs).
+    #[serde(default)]
+    pub force_evaluation: crate::sim::ForceEvaluation,
     /// Gravity vector, m/s².
     #[serde(default = "default_gravity")]
     pub gravity_m_s2: [f64; 3],
@@ -383,6 +393,7 @@ impl Default for SolverSection {
             warmstart_joints: false,
             impulse_joints: Vec::new(),
             wheels: crate::sim::WheelMode::Bodies,
+            force_evaluation: crate::sim::ForceEvaluation::StepStart,
             gravity_m_s2: default_gravity(),
         }
     }

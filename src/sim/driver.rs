@@ -9,6 +9,19 @@ pub trait Path: Send + Sync {
     fn y(&self, x: f64) -> f64;
 }
 
+/// A straight lane along world x at `y_m` (the lane a ride run keeps).
+#[derive(Debug, Clone, Copy)]
+pub struct Straight {
+    /// The lane's lateral position (positive left), m.
+    pub y_m: f64,
+}
+
+impl Path for Straight {
+    fn y(&self, _x: f64) -> f64 {
+        self.y_m
+    }
+}
+
 /// A lane change: straight until `start_m`, then a half-cosine to `offset_m` over
 /// `transition_m`, held for `hold_m`, and (double) a half-cosine back over `transition_m`.
 #[derive(Debug, Clone, Copy)]

@@ -20,7 +20,7 @@ pub use inputs::{
     BrakeInput, Driver, InitialJoint, JointServo, JointTorque, LinkTorque, Load, RootMotion, Setup,
     SpeedControl,
 };
-pub use settings::{JointMode, SolverSettings, WheelMode};
+pub use settings::{ForceEvaluation, JointMode, SolverSettings, WheelMode};
 pub use signal::Signal;
 pub use timings::StepTimings;
 pub use world::Simulation;

@@ -23,6 +23,22 @@ pub enum WheelMode {
     Folded,
 }
 
+/// When in the step the force elements see the bodies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForceEvaluation {
+    /// At the step's start: poses as they are, velocities extrapolated by half a step
+    /// (default). Exact to second order with one Rapier sub-step; with k sub-steps the held
+    /// forces lag the positions and the error is first order in the step (and pumps energy
+    /// into stiff springs).
+    #[default]
+    StepStart,
+    /// At the time the held forces are exact to second order for Rapier's k sub-steps,
+    /// h (k − 1)/(2k) into the step: poses advanced there with the elements' velocities
+    /// (`sim::world`). Identical to `StepStart` with one sub-step.
+    Predicted,
+}
+
 /// Integration and solver settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolverSettings {
@@ -31,9 +47,10 @@ pub struct SolverSettings {
     /// Gravity, m/s² (world frame, z up).
     pub gravity: [f64; 3],
     /// Rapier solver iterations (sub-steps) per step. Element forces are evaluated once per
-    /// step and held over Rapier's sub-steps, which pumps energy into stiff springs when this
-    /// is above 1 (measured: the double-wishbone corner's peak kinetic energy 29 J with 1,
-    /// 113 J with 4). Keep 1 and choose `dt` instead; more iterations only tighten closures.
+    /// step and held over Rapier's sub-steps, which with `force_evaluation = StepStart` pumps
+    /// energy into stiff springs when this is above 1 (measured: the double-wishbone corner's
+    /// peak kinetic energy 29 J with 1, 113 J with 4); `Predicted` evaluates them where the
+    /// held force is right.
     pub iterations: usize,
     /// Rapier steps per step (each of `dt / substeps`, element forces refreshed before each):
     /// the accurate way to tighten closures when the model has springs.
@@ -58,6 +75,8 @@ pub struct SolverSettings {
     pub impulse_joints: Vec<String>,
     /// Tyred wheels as bodies or folded into their carriers.
     pub wheels: WheelMode,
+    /// When in the step the force elements see the bodies.
+    pub force_evaluation: ForceEvaluation,
 }
 
 impl Default for SolverSettings {
@@ -74,6 +93,7 @@ impl Default for SolverSettings {
             warmstart_joints: false,
             impulse_joints: Vec::new(),
             wheels: WheelMode::Bodies,
+            force_evaluation: ForceEvaluation::StepStart,
         }
     }
 }

@@ -14,7 +14,7 @@
 //!   its parent must be the ground.
 
 use super::convert::{from_rapier, pose_from_rapier, pose_to_rapier, to_rapier};
-use super::{Driver, JointTorque, Load, SolverSettings};
+use super::{Driver, ForceEvaluation, JointTorque, Load, SolverSettings};
 use crate::elements::{AttachmentState, ForceElement, Wrench};
 use crate::error::{Error, Result};
 use crate::model::forward;
@@ -50,6 +50,9 @@ pub(super) struct BodySnap {
     pub(super) com: Vector3<f64>,
     pub(super) v: Vector3<f64>,
     pub(super) w: Vector3<f64>,
+    /// The body's pose now times the inverse of `pose`: maps a point of the evaluation back
+    /// onto the body as it is (identity unless the pose is predicted).
+    pub(super) back: Option<Pose>,
 }
 
 /// Damping of the brakes' velocity motor, N m s/rad: a locked wheel creeps at about 1e-4 rad/s
@@ -244,6 +247,19 @@ impl Simulation {
         // velocities after a step belong half a step earlier than the positions; the elements
         // see the velocity extrapolated to the position's time, v + (v − v_prev)/2, which makes
         // the damping forces second-order accurate (quarter car at 1.5 Hz, impulse joints: 0.37 % → 0.001 % error).
+        //
+        // Rapier holds these forces over its k sub-steps of h/k. Its symplectic Euler then moves
+        // the positions by h v + (k + 1)/(2k) h² a, the velocities by h a: the step of a
+        // second-order scheme whose velocities lag the positions by h/(2k), exact to second
+        // order when the force is that of h (k − 1)/(2k) into the step. With
+        // `ForceEvaluation::Predicted` the poses are advanced there with the velocities above
+        // (which, extrapolated by h/2 from their time h/(2k) before the step's start, belong to
+        // it already); with one sub-step the lead is 0.
+        let k = self.params.num_solver_iterations.max(1) as f64;
+        let lead = match self.settings.force_evaluation {
+            ForceEvaluation::Predicted if dt > 0.0 => dt * (k - 1.0) / (2.0 * k),
+            _ => 0.0,
+        };
         self.snap.clear();
         for (bi, b) in self.bodies.iter().enumerate() {
             let rb = &self.rigid_bodies[b.handle];
@@ -261,12 +277,32 @@ impl Simulation {
                     self.prev_vel[bi] = (v, w);
                 }
             }
-            self.snap.push(BodySnap {
-                pose: pose_from_rapier(rb.position()),
-                com: from_rapier(rb.center_of_mass()),
-                v: vc,
-                w: wc,
-            });
+            let (pose, com) = (
+                pose_from_rapier(rb.position()),
+                from_rapier(rb.center_of_mass()),
+            );
+            if lead > 0.0 && b.kind == BodyKind::Dynamic {
+                // the centre of mass moves on, the body turns about it
+                let com_p = com + lead * vc;
+                let rot = nalgebra::UnitQuaternion::from_scaled_axis(lead * wc) * pose.rotation;
+                let arm = rot * (pose.rotation.inverse() * (com - pose.translation.vector));
+                let predicted = Pose::from_parts((com_p - arm).into(), rot);
+                self.snap.push(BodySnap {
+                    pose: predicted,
+                    com: com_p,
+                    v: vc,
+                    w: wc,
+                    back: Some(pose * predicted.inverse()),
+                });
+            } else {
+                self.snap.push(BodySnap {
+                    pose,
+                    com,
+                    v: vc,
+                    w: wc,
+                    back: None,
+                });
+            }
         }
         if let Some(c) = clock.as_mut() {
             let now = std::time::Instant::now();
@@ -326,6 +362,10 @@ impl Simulation {
                 if b.kind != BodyKind::Dynamic {
                     continue;
                 }
+                let p = match &self.snap[bi].back {
+                    Some(back) => back.transform_point(&p.into()).coords,
+                    None => p,
+                };
                 let rb = &mut self.rigid_bodies[b.handle];
                 rb.add_force_at_point(to_rapier(&wr.force), to_rapier(&p), true);
                 rb.add_torque(to_rapier(&torque), true);

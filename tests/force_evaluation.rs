@@ -1,0 +1,91 @@
+//! When in the step the force elements see the bodies (`[solver] force_evaluation`): an
+//! undamped 20 Hz oscillator (1 kg on a prismatic joint, a 15.8 kN/m spring element, no
+//! gravity) against its closed form x0 cos ωt over 20 periods, on Rapier's impulse joints.
+
+mod common;
+
+use std::path::Path;
+use truckdyn::scene::Scene;
+
+/// Writes the oscillator and a scene with `iterations` Rapier sub-steps at step `dt`.
+fn oscillator(dir: &Path, dt: f64, iterations: usize, evaluation: &str) -> Scene {
+    let urdf = r#"<?xml version="1.0"?>
+<robot name="osc" xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
+  <link name="world"/>
+  <link name="m"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="q" type="prismatic"><parent link="world"/><child link="m"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="0" velocity="0"/></joint>
+  <truckdyn:spring_damper name="s" stiffness="15791.367" damping="0">
+    <truckdyn:body_a link="world" xyz="0 0 1"/><truckdyn:body_b link="m" xyz="0 0 0"/>
+  </truckdyn:spring_damper>
+</robot>
+"#;
+    std::fs::write(dir.join("osc.urdf"), urdf).unwrap();
+    let scene = format!(
+        "model = \"osc.urdf\"\n[run]\nduration_s = 1.0\n[solver]\ndt_s = {dt}\n\
+         joints = \"impulse\"\niterations = {iterations}\nforce_evaluation = \"{evaluation}\"\n\
+         gravity_m_s2 = [0.0, 0.0, 0.0]\n[[initial]]\njoint = \"q\"\nq = 0.01\n\
+         [[probes]]\nname = \"q\"\ntype = \"joint\"\njoint = \"q\"\n"
+    );
+    let p = dir.join(format!("osc_{evaluation}_{iterations}_{dt}.toml"));
+    std::fs::write(&p, scene).unwrap();
+    Scene::load(&p).unwrap()
+}
+
+/// (largest deviation from x0 cos ωt, m; the amplitude over the last 50 ms / x0).
+fn against_closed_form(scene: &Scene) -> (f64, f64) {
+    let rec = scene.run(&mut |_| {}).unwrap();
+    let (t, q) = (rec.column("t_s").unwrap(), rec.column("q_m").unwrap());
+    let w = std::f64::consts::TAU * 20.0;
+    let err = t
+        .iter()
+        .zip(&q)
+        .map(|(t, q)| (q - 0.01 * (w * t).cos()).abs())
+        .fold(0.0, f64::max);
+    let amp = t
+        .iter()
+        .zip(&q)
+        .filter(|(t, _)| **t > 0.95)
+        .map(|(_, q)| q.abs())
+        .fold(0.0, f64::max);
+    (err, amp / 0.01)
+}
+
+/// With four Rapier sub-steps and the force held from the step's start, the positions lag the
+/// held force and the oscillator gains energy (amplitude ×19 in 20 periods at 1 ms, ωh =
+/// 0.126); evaluated at the predicted poses h (k − 1)/(2k) = 3h/8 into the step, it keeps its
+/// amplitude within 3 % (−2.3 % measured) and converges in the second order: halving the step
+/// divides the largest deviation by more than 3.5 (4.9; 8.7e-4 → 1.8e-4 m) and leaves the
+/// amplitude within 0.5 % (−0.3 %).
+#[test]
+fn predicted_poses_make_the_held_force_second_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, pumped) = against_closed_form(&oscillator(dir.path(), 1e-3, 4, "step_start"));
+    let (e1, a1) = against_closed_form(&oscillator(dir.path(), 1e-3, 4, "predicted"));
+    let (e2, a2) = against_closed_form(&oscillator(dir.path(), 5e-4, 4, "predicted"));
+    println!(
+        "step start: amplitude x{pumped:.2}; predicted: {e1:.3e} m, x{a1:.4} at 1 ms, \
+         {e2:.3e} m, x{a2:.4} at 0.5 ms (order {:.2})",
+        (e1 / e2).log2()
+    );
+    assert!(pumped > 2.0, "{pumped}");
+    assert!(
+        (a1 - 1.0).abs() < 0.03 && (a2 - 1.0).abs() < 0.005,
+        "{a1} {a2}"
+    );
+    assert!(e1 / e2 > 3.5, "{e1} / {e2}");
+    assert!(e1 < 1e-3, "{e1}");
+}
+
+/// With one Rapier sub-step the lead is 0: the record is the step start's bit for bit.
+#[test]
+fn with_one_sub_step_the_prediction_changes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |evaluation: &str| {
+        oscillator(dir.path(), 1e-3, 1, evaluation)
+            .run(&mut |_| {})
+            .unwrap()
+            .rows
+    };
+    assert_eq!(run("step_start"), run("predicted"));
+}
