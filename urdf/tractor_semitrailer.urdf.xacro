@@ -7,8 +7,8 @@
      Arguments: front_suspension:=ifs|rigid (default ifs), semitrailer:=true|false (default
      true; without it the tractor runs solo with the kingpin load as ballast on the fifth wheel,
      so that the axle loads stay those of the combination), hands:=true|false (default true:
-     the driver holds the steering wheel; false for handling scenes that drive the
-     `steering_wheel` joint). The steering system: subsystems/steering.xacro. -->
+     the driver holds the steering wheel; false for scenes that drive the `steering_wheel`
+     joint: handling, and the ride scenes' lane-keeping driver). The steering system: subsystems/steering.xacro. -->
 <robot name="tractor_semitrailer"
        xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:drake="http://drake.mit.edu"

@@ -84,7 +84,8 @@ pub struct StudyArgs {
     /// With --optimize: the largest number of scene evaluations.
     #[arg(long, default_value_t = 200)]
     pub max_evals: usize,
-    /// Output folder: study.csv (and study.png with two or more objectives).
+    /// Output folder: study.csv, effects.csv (each objective's mean at each value of each
+    /// property) and study.png with two or more objectives.
     #[arg(long)]
     pub out: Option<PathBuf>,
 }
@@ -106,6 +107,15 @@ fn write(dir: &Path, params: &[String], objectives: &[String], vs: &[Variant]) -
     super::create_dir(dir)?;
     let csv = study::to_csv(params, objectives, vs);
     super::emit(&csv, Some(&dir.join("study.csv")))?;
+    if !params.is_empty() && !vs.is_empty() {
+        let means = study::level_means(params.len(), vs);
+        let path = dir.join("effects.csv");
+        super::emit(&study::effects_csv(params, objectives, &means), Some(&path))?;
+        eprintln!(
+            "wrote {} (each objective's mean at each value of each property)",
+            path.display()
+        );
+    }
     if objectives.len() >= 2 {
         let (ok, front): (Vec<&Variant>, Vec<&Variant>) = (
             vs.iter().filter(|v| v.status == "ok").collect(),

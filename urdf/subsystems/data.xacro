@@ -87,7 +87,7 @@
   <xacro:property name="torsion_bar_k" value="115"/>       <!-- N m/rad (2 N m/deg) -->
   <xacro:property name="torsion_bar_c" value="0.4"/>       <!-- N m s/rad -->
   <xacro:property name="steering_assist" value="15"/>      <!-- hydraulic assist gain -->
-  <xacro:property name="hands_k" value="200"/>             <!-- the driver's grip, N m/rad (ride runs) -->
+  <xacro:property name="hands_k" value="200"/>             <!-- the driver's grip, N m/rad (bump and load-case runs; the ride scenes' driver servo) -->
   <xacro:property name="hands_c" value="2"/>               <!-- N m s/rad -->
   <xacro:property name="pitman_arm_length" value="0.12"/>  <!-- rigid axle -->
 

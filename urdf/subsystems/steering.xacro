@@ -3,10 +3,11 @@
      `steering_wheel` on the frame, positive turning left as the driver sees it), the torsion bar
      and the gear with its hydraulic assist (one truckdyn:steering_gear from the column joint to
      the gear's output joint: the IFS's rack, or the pitman arm of the rigid axle's steering
-     box), and, with `hands` true, the driver's grip holding the wheel (a rotational bushing
-     to the frame: ride runs). Handling scenes drive the `steering_wheel` joint with a servo
-     (angle input) or a joint torque (torque input) and set hands:=false. Data: data.xacro,
-     docs/handling.md. -->
+     box), and, with `hands` true, the driver's grip holding the wheel at its centre (a
+     rotational bushing to the frame: bump and load-case runs). Handling scenes drive the
+     `steering_wheel` joint with a servo (angle input) or a joint torque (torque input) and set
+     hands:=false; so do the ride scenes, whose lane-keeping driver's servo has the grip's
+     stiffness and damping. Data: data.xacro, docs/handling.md. -->
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro"
        xmlns:truckdyn="https://github.com/truckdyn/truckdyn/urdf">
   <!-- output: the gear's output joint; ratio: its coordinate per pinion radian (m/rad for a

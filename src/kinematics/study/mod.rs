@@ -5,13 +5,16 @@
 //!
 //! The room for a change: [`objectives`] (what a variant is judged by), [`sensitivity`]
 //! (finite-difference gradients), [`optimize`] (the COBYLA constrained optimum), [`table`]
-//! (the grid, the Pareto front, the CSV and the merge of shards).
+//! (the grid, the Pareto front, the CSV and the merge of shards), [`effects`] (the mean of each
+//! objective at each value of each property).
 
+mod effects;
 mod objectives;
 mod optimize;
 mod sensitivity;
 mod table;
 
+pub use effects::{effects_csv, level_means, LevelMean};
 pub use objectives::OBJECTIVES;
 pub use optimize::Optimum;
 pub use sensitivity::Sensitivity;
