@@ -681,7 +681,7 @@ fn every_shipped_scene_loads() {
 ///
 /// Then the same file with a load-independent rolling radius (DREFF = FREFF = 0: the twins'
 /// load split has no radius difference to act on): K falls by the split's closed form within
-/// 4 % (0.0559 against 0.0547 deg/g, 2.1 %) and stays within 4 % of the bicycle, which now
+/// 4 % (0.0559 against 0.0547 deg/g, 2.2 %) and stays within 4 % of the bicycle, which now
 /// has no split (0.911 against 0.888, 2.6 %) — the 5 % where the bicycle's
 /// assumptions hold.
 #[test]

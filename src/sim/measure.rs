@@ -116,7 +116,8 @@ impl Simulation {
     }
 
     /// A link's world pose when the element forces were last evaluated (the start of the last
-    /// sub-step; the current pose before the first step).
+    /// sub-step, or with `ForceEvaluation::Predicted` the predicted pose; the current pose
+    /// before the first step).
     pub fn link_pose_at_forces(&self, link: usize) -> crate::model::Pose {
         match self.snap.get(self.link_body[link]) {
             Some(b) => {

@@ -183,7 +183,11 @@ impl super::Simulation {
         let bi = self.link_body[link];
         let mut torque = *torque;
         if let Some(k) = self.fold_of_link[link] {
-            torque = self.folded[k].take_axial(&self.snap[bi].pose, force, point, &torque);
+            // the point is on the carrier as it is now (not as the elements saw it)
+            let pose = super::convert::pose_from_rapier(
+                self.rigid_bodies[self.bodies[bi].handle].position(),
+            );
+            torque = self.folded[k].take_axial(&pose, force, point, &torque);
         }
         let b = &self.bodies[bi];
         if b.kind != super::world::BodyKind::Dynamic {

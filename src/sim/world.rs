@@ -50,9 +50,10 @@ pub(super) struct BodySnap {
     pub(super) com: Vector3<f64>,
     pub(super) v: Vector3<f64>,
     pub(super) w: Vector3<f64>,
-    /// The body's pose now times the inverse of `pose`: maps a point of the evaluation back
-    /// onto the body as it is (identity unless the pose is predicted).
-    pub(super) back: Option<Pose>,
+    /// The centre of mass now less the predicted one (0 unless the pose is predicted): a force
+    /// of the evaluation applied at its point plus this shift has, on the body as it is, the
+    /// moment about the centre of mass it has at the evaluation.
+    pub(super) shift: Vector3<f64>,
 }
 
 /// Damping of the brakes' velocity motor, N m s/rad: a locked wheel creeps at about 1e-4 rad/s
@@ -244,9 +245,10 @@ impl Simulation {
         }
         let extrapolate = dt > 0.0 && (self.steps > 0 || self.t > 0.0);
         // Body states for the elements. Rapier integrates with symplectic Euler, whose
-        // velocities after a step belong half a step earlier than the positions; the elements
-        // see the velocity extrapolated to the position's time, v + (v − v_prev)/2, which makes
-        // the damping forces second-order accurate (quarter car at 1.5 Hz, impulse joints: 0.37 % → 0.001 % error).
+        // velocities after a step of one sub-step belong half a step earlier than the
+        // positions; the elements see the velocity extrapolated by half a step, v + (v −
+        // v_prev)/2, which makes the damping forces second-order accurate (quarter car at
+        // 1.5 Hz, impulse joints: 0.37 % → 0.001 % error).
         //
         // Rapier holds these forces over its k sub-steps of h/k. Its symplectic Euler then moves
         // the positions by h v + (k + 1)/(2k) h² a, the velocities by h a: the step of a
@@ -281,7 +283,7 @@ impl Simulation {
                 pose_from_rapier(rb.position()),
                 from_rapier(rb.center_of_mass()),
             );
-            if lead > 0.0 && b.kind == BodyKind::Dynamic {
+            if lead > 0.0 && b.kind != BodyKind::Fixed {
                 // the centre of mass moves on, the body turns about it
                 let com_p = com + lead * vc;
                 let rot = nalgebra::UnitQuaternion::from_scaled_axis(lead * wc) * pose.rotation;
@@ -292,7 +294,7 @@ impl Simulation {
                     com: com_p,
                     v: vc,
                     w: wc,
-                    back: Some(pose * predicted.inverse()),
+                    shift: com - com_p,
                 });
             } else {
                 self.snap.push(BodySnap {
@@ -300,7 +302,7 @@ impl Simulation {
                     com,
                     v: vc,
                     w: wc,
-                    back: None,
+                    shift: Vector3::zeros(),
                 });
             }
         }
@@ -362,10 +364,7 @@ impl Simulation {
                 if b.kind != BodyKind::Dynamic {
                     continue;
                 }
-                let p = match &self.snap[bi].back {
-                    Some(back) => back.transform_point(&p.into()).coords,
-                    None => p,
-                };
+                let p = p + self.snap[bi].shift;
                 let rb = &mut self.rigid_bodies[b.handle];
                 rb.add_force_at_point(to_rapier(&wr.force), to_rapier(&p), true);
                 rb.add_torque(to_rapier(&torque), true);
@@ -382,14 +381,16 @@ impl Simulation {
             }
         }
         self.apply_joint_elements(dt)?;
+        // The scene's time-dependent inputs at the time the elements were evaluated.
+        let t_f = self.t + lead;
         for k in 0..self.torques.len() {
-            let (j, tau) = (self.torques[k].joint, (self.torques[k].torque)(self.t));
+            let (j, tau) = (self.torques[k].joint, (self.torques[k].torque)(t_f));
             self.add_joint_torque(j, tau);
         }
         for k in 0..self.link_torques.len() {
             let lt = &self.link_torques[k];
             let link = lt.link;
-            let tau = self.link_pose(link).rotation * lt.axis * (lt.torque)(self.t);
+            let tau = self.link_pose(link).rotation * lt.axis * (lt.torque)(t_f);
             let zero = Vector3::zeros();
             self.add_link_wrench(link, &zero, &zero, &tau);
         }
@@ -408,7 +409,7 @@ impl Simulation {
         for k in 0..self.loads.len() {
             let l = &self.loads[k];
             let link = l.link;
-            let f = (l.force)(self.t);
+            let f = (l.force)(t_f);
             let p = (self.link_pose(link) * l.point).coords;
             self.add_link_wrench(link, &f, &p, &Vector3::zeros());
         }
