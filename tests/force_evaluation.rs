@@ -86,12 +86,21 @@ fn against_closed_form(scene: &Scene) -> (f64, f64) {
 #[test]
 fn predicted_poses_make_the_held_force_second_order() {
     let dir = tempfile::tempdir().unwrap();
-    let (_, pumped) = against_closed_form(&oscillator(dir.path(), 1e-3, 4, "step_start"));
-    let (e1, a1) = against_closed_form(&oscillator(dir.path(), 1e-3, 4, "predicted"));
-    let (e2, a2) = against_closed_form(&oscillator(dir.path(), 5e-4, 4, "predicted"));
+    let e1 = second_order(&|dt, e| oscillator(dir.path(), dt, 4, e), "translation, m");
+    assert!(e1 < 1e-3, "{e1}");
+}
+
+/// The closed-form checks of both oscillators (`scene(dt, evaluation)`): from the step's start
+/// the amplitude more than doubles; predicted it stays within 3 % at 1 ms and 0.5 % at 0.5 ms,
+/// and the largest deviation falls more than 3.5-fold when the step is halved. Returns that
+/// deviation at 1 ms.
+fn second_order(scene: &dyn Fn(f64, &str) -> Scene, what: &str) -> f64 {
+    let (_, pumped) = against_closed_form(&scene(1e-3, "step_start"));
+    let (e1, a1) = against_closed_form(&scene(1e-3, "predicted"));
+    let (e2, a2) = against_closed_form(&scene(5e-4, "predicted"));
     println!(
-        "step start: amplitude x{pumped:.2}; predicted: {e1:.3e} m, x{a1:.4} at 1 ms, \
-         {e2:.3e} m, x{a2:.4} at 0.5 ms (order {:.2})",
+        "{what}: step start amplitude x{pumped:.2}; predicted {e1:.3e}, x{a1:.4} at 1 ms, \
+         {e2:.3e}, x{a2:.4} at 0.5 ms (order {:.2})",
         (e1 / e2).log2()
     );
     assert!(pumped > 2.0, "{pumped}");
@@ -100,7 +109,7 @@ fn predicted_poses_make_the_held_force_second_order() {
         "{a1} {a2}"
     );
     assert!(e1 / e2 > 3.5, "{e1} / {e2}");
-    assert!(e1 < 1e-3, "{e1}");
+    e1
 }
 
 /// With one Rapier sub-step the lead is 0: the record is the step start's bit for bit.
@@ -123,18 +132,5 @@ fn with_one_sub_step_the_prediction_changes_nothing() {
 #[test]
 fn predicted_rotation_makes_the_held_moment_second_order() {
     let dir = tempfile::tempdir().unwrap();
-    let (_, pumped) = against_closed_form(&torsional(dir.path(), 1e-3, "step_start"));
-    let (e1, a1) = against_closed_form(&torsional(dir.path(), 1e-3, "predicted"));
-    let (e2, a2) = against_closed_form(&torsional(dir.path(), 5e-4, "predicted"));
-    println!(
-        "torsion, step start: amplitude x{pumped:.2}; predicted: {e1:.3e} rad, x{a1:.4} at \
-         1 ms, {e2:.3e} rad, x{a2:.4} at 0.5 ms (order {:.2})",
-        (e1 / e2).log2()
-    );
-    assert!(pumped > 2.0, "{pumped}");
-    assert!(
-        (a1 - 1.0).abs() < 0.03 && (a2 - 1.0).abs() < 0.005,
-        "{a1} {a2}"
-    );
-    assert!(e1 / e2 > 3.5, "{e1} / {e2}");
+    second_order(&|dt, e| torsional(dir.path(), dt, e), "rotation, rad");
 }
