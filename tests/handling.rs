@@ -476,6 +476,44 @@ fn the_driver_changes_lane_and_holds_the_new_one() {
     assert!(yaw.to_degrees().abs() < 0.1, "{yaw}");
 }
 
+/// The pure-pursuit driver takes the tractor-semitrailer (both front axles) through a single
+/// 3.5 m lane change at 80 km/h (scenes/lane_change_single_*.toml) and holds the combination
+/// in the new lane: at the end of the 26 s run the tractor's front axle and the semitrailer's
+/// rear axle are within 2 cm of the offset (IFS 0.2 / 0.5 mm; rigid 11.5 / 11.7 mm, its pull)
+/// and the heading within 0.01° (0.001°); on the way, the path errors stay below 1 m (0.81 /
+/// 0.89 m, the corner cut of a 0.9 s preview) and the semitrailer's load transfer ratio below
+/// 0.5 (0.46 / 0.38).
+#[test]
+fn the_driver_takes_the_combination_through_a_single_lane_change_at_80_kmh() {
+    for variant in ["ifs", "rigid"] {
+        let scene = Scene::load(&common::repo(&format!(
+            "scenes/lane_change_single_{variant}.toml"
+        )))
+        .unwrap();
+        let parts = VehicleParts::tractor().resolve(&scene).unwrap();
+        let (rec, f) = truckdyn::handling::lane_change::lane_change(
+            &scene,
+            &parts,
+            Some("trailer_axle_3"),
+            &mut |_| {},
+        )
+        .unwrap();
+        let last = |c: &str| *rec.column(c).unwrap().last().unwrap();
+        let (front, rear) = (last("hdl_front_y_m"), last("hdl_trailer_axle_y_m"));
+        let yaw = last("hdl_body_yaw_rad").to_degrees();
+        println!(
+            "{variant}: front {front:.4} m, trailer rear {rear:.4} m, heading {yaw:.4} deg; {f:?}"
+        );
+        assert!((front - 3.5).abs() < 0.02, "{variant}: {front}");
+        assert!((rear - 3.5).abs() < 0.02, "{variant}: {rear}");
+        assert!(yaw.abs() < 0.01, "{variant}: {yaw}");
+        assert!(
+            f.max_path_error_m < 1.0 && f.trailer_peak_ltr < 0.5,
+            "{variant}: {f:?}"
+        );
+    }
+}
+
 /// Runs an ISO 3888-1 preview-driver scene at `kmh` long enough to pass the track and returns
 /// its lane-change figures.
 fn preview_on_iso_3888_1(
@@ -658,7 +696,7 @@ fn every_shipped_scene_loads() {
             n += 1;
         }
     }
-    assert!(n >= 42, "{n} scenes");
+    assert!(n >= 44, "{n} scenes");
     let s = Scene::load(&dir.join("iso3888_1_ifs.toml")).unwrap();
     let Some(truckdyn::scene::file::PathSection::Iso3888 { part, .. }) =
         s.spec.driver.as_ref().map(|d| &d.path)

@@ -179,7 +179,8 @@ fn axle_loads_match_the_statics() {
 /// class-C road) by less than 0.2 % (the issue asks 1 %; 0.04 % measured over these 8 s, 0.02 %
 /// over the scene's 60 s; 0.7 % with the forces evaluated at the step's start): the figure is
 /// converged in the step at the scene's 1 ms with `force_evaluation = "predicted"`. The
-/// scene's four closure-gap probes stay below 1e-5 m after the first 0.1 s at both steps.
+/// scene's four closure-gap probes stay below 2e-6 m throughout at both steps (the issue asks
+/// 1e-5 m).
 #[test]
 fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     let mut scene = Scene::load(&common::repo("scenes/ride_rough_ifs.toml")).unwrap();
@@ -189,17 +190,16 @@ fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     }
     let figure = |scene: &Scene| {
         let rec = scene.run(&mut |_| {}).unwrap();
-        // On the road too, every closure stays within 1e-5 m after the first 0.1 s.
-        let t = rec.column("t_s").unwrap();
+        // On the road too, every closure stays within 2e-6 m throughout, the start included
+        // (the issue asks 1e-5 m; 7.6e-7 m measured at 1 ms).
         for c in rec.columns.iter().filter(|c| c.ends_with("_gap_m")) {
-            let g = rec.column(c).unwrap();
-            let max = g
+            let max = rec
+                .column(c)
+                .unwrap()
                 .iter()
-                .zip(&t)
-                .filter(|(_, &t)| t > 0.1)
-                .map(|(g, _)| *g)
-                .fold(0.0, f64::max);
-            assert!(max < 1e-5, "{c}: {max}");
+                .fold(0.0, |m: f64, g| m.max(*g));
+            println!("{c}: largest gap {max:.2e} m");
+            assert!(max < 2e-6, "{c}: {max}");
         }
         let f = scene.comfort(&rec).unwrap();
         f.iter()
