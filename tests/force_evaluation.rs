@@ -91,7 +91,7 @@ fn predicted_poses_make_the_held_force_second_order() {
 }
 
 /// The closed-form checks of both oscillators (`scene(dt, evaluation)`): from the step's start
-/// the amplitude more than doubles; predicted it stays within 3 % at 1 ms and 0.5 % at 0.5 ms,
+/// the amplitude grows more than 15-fold (19.07 measured); predicted it stays within 3 % at 1 ms and 0.5 % at 0.5 ms,
 /// and the largest deviation falls more than 3.5-fold when the step is halved. Returns that
 /// deviation at 1 ms.
 fn second_order(scene: &dyn Fn(f64, &str) -> Scene, what: &str) -> f64 {
@@ -103,7 +103,7 @@ fn second_order(scene: &dyn Fn(f64, &str) -> Scene, what: &str) -> f64 {
          {e2:.3e}, x{a2:.4} at 0.5 ms (order {:.2})",
         (e1 / e2).log2()
     );
-    assert!(pumped > 2.0, "{pumped}");
+    assert!(pumped > 15.0, "{pumped}");
     assert!(
         (a1 - 1.0).abs() < 0.03 && (a2 - 1.0).abs() < 0.005,
         "{a1} {a2}"

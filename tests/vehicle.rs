@@ -176,7 +176,7 @@ fn axle_loads_match_the_statics() {
 }
 
 /// Halving the step changes the cab's ISO 2631-1 weighted r.m.s. (B-pillar vertical, 80 km/h,
-/// class-C road) by less than 0.2 % (the issue asks 1 %; 0.04 % measured over these 8 s, 0.02 %
+/// class-C road) by less than 0.1 % (the issue asks 1 %; 0.04 % measured over these 8 s, 0.02 %
 /// over the scene's 60 s; 0.7 % with the forces evaluated at the step's start): the figure is
 /// converged in the step at the scene's 1 ms with `force_evaluation = "predicted"`. The
 /// scene's four closure-gap probes stay below 2e-6 m throughout at both steps (the issue asks
@@ -212,7 +212,7 @@ fn halving_the_step_changes_the_cab_comfort_figure_by_under_1_percent() {
     let b = figure(&scene);
     println!("B-pillar z weighted r.m.s.: {a:.5} m/s² at 1 ms, {b:.5} at 0.5 ms");
     assert!(a > 0.05, "{a}");
-    assert!((a / b - 1.0).abs() < 0.002, "{a} vs {b}");
+    assert!((a / b - 1.0).abs() < 0.001, "{a} vs {b}");
 }
 
 /// `model check` lists the subsystems (one per xacro file), the elements with their kinds and
@@ -555,7 +555,7 @@ fn the_derived_roll_planes_match_the_multibody_truck() {
 /// pure-pursuit driver on the straight lane y = 0 stays within 6 cm (the cab's lateral
 /// position; 5.1 cm measured, as over the scene's 65 s), while the same truck with the steering wheel held
 /// at its centre by the same grip (a servo of 200 N m/rad, 2 N m s/rad to 0) wanders off by
-/// more than a metre (4.0 m; 10.7 m after 25 s) — beyond its road's two tracks, where the
+/// more than 3 m (4.0 m; 10.7 m after 25 s) — beyond its road's two tracks, where the
 /// road has no roll left to excite it.
 #[test]
 fn the_ride_driver_keeps_the_truck_on_its_road() {
@@ -582,5 +582,5 @@ fn the_ride_driver_keeps_the_truck_on_its_road() {
     let held = wander(&scene);
     println!("largest lateral excursion: {kept:.4} m with the driver, {held:.3} m without");
     assert!(kept < 0.06, "{kept}");
-    assert!(held > 1.0, "{held}");
+    assert!(held > 3.0, "{held}");
 }
