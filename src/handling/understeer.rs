@@ -155,8 +155,8 @@ pub fn understeer(
     let sw = c("steering_wheel_rad")?;
     let roll = c("body_roll_rad")?;
     let (rear, rear_roll) = match parts.rear_axle {
-        Some(_) => (c("rear_axle_yaw_rad")?, c("rear_axle_roll_rad")?),
-        None => (vec![0.0; t.len()], vec![0.0; t.len()]),
+        Some(_) => (c("rear_axle_yaw_rad")?, Some(c("rear_axle_roll_rad")?)),
+        None => (vec![0.0; t.len()], None),
     };
     let (kl_roll, kr_roll) = (c("knuckle_left_roll_rad")?, c("knuckle_right_roll_rad")?);
     let slip = |n: &str| c(&format!("tyre_{n}_slip_angle_rad"));
@@ -217,11 +217,8 @@ pub fn understeer(
                 body_roll(i) + 0.5 * (kl_roll[i] + kr_roll[i] - kl_roll[i0] - kr_roll[i0])
             }),
         ),
-        match parts.rear_axle {
-            Some(_) => slope(
-                &ay,
-                &series(&|i| body_roll(i) + rear_roll[i] - rear_roll[i0]),
-            ),
+        match &rear_roll {
+            Some(r) => slope(&ay, &series(&|i| body_roll(i) + r[i] - r[i0])),
             None => 0.0,
         },
     ];

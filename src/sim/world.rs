@@ -283,28 +283,22 @@ impl Simulation {
                 pose_from_rapier(rb.position()),
                 from_rapier(rb.center_of_mass()),
             );
-            if lead > 0.0 && b.kind != BodyKind::Fixed {
+            let (pose_e, com_e) = if lead > 0.0 && b.kind != BodyKind::Fixed {
                 // the centre of mass moves on, the body turns about it
                 let com_p = com + lead * vc;
                 let rot = nalgebra::UnitQuaternion::from_scaled_axis(lead * wc) * pose.rotation;
                 let arm = rot * (pose.rotation.inverse() * (com - pose.translation.vector));
-                let predicted = Pose::from_parts((com_p - arm).into(), rot);
-                self.snap.push(BodySnap {
-                    pose: predicted,
-                    com: com_p,
-                    v: vc,
-                    w: wc,
-                    shift: com - com_p,
-                });
+                (Pose::from_parts((com_p - arm).into(), rot), com_p)
             } else {
-                self.snap.push(BodySnap {
-                    pose,
-                    com,
-                    v: vc,
-                    w: wc,
-                    shift: Vector3::zeros(),
-                });
-            }
+                (pose, com)
+            };
+            self.snap.push(BodySnap {
+                pose: pose_e,
+                com: com_e,
+                v: vc,
+                w: wc,
+                shift: com - com_e,
+            });
         }
         if let Some(c) = clock.as_mut() {
             let now = std::time::Instant::now();
