@@ -71,6 +71,28 @@ pub enum Signal {
         #[serde(default)]
         fade_s: f64,
     },
+    /// Band-limited random noise of r.m.s. `rms`, starting at `start_s` (0 before): a
+    /// random-phase multisine, `rms` √(2/N) Σ sin(2π k Δf τ + φ_k) over the N multiples of
+    /// Δf = `resolution_hz` in [`from_hz`, `to_hz`], τ = t − `start_s`, the phases φ_k uniform
+    /// from `seed` (deterministic). Flat in its band, nothing outside it, periodic in 1/Δf
+    /// (over one period its r.m.s. is `rms` exactly).
+    Random {
+        /// R.m.s. value (unit of the driven quantity).
+        rms: f64,
+        /// Lowest frequency, Hz (> 0).
+        from_hz: f64,
+        /// Highest frequency, Hz.
+        to_hz: f64,
+        /// Frequency spacing Δf, Hz (default 0.01: a 100 s period).
+        #[serde(default = "default_resolution")]
+        resolution_hz: f64,
+        /// Seed of the phases.
+        #[serde(default)]
+        seed: u64,
+        /// Start, s.
+        #[serde(default)]
+        start_s: f64,
+    },
     /// Linear interpolation in a table of (time s, value) points, held at the ends.
     Table {
         /// Points `[[t, v], ...]` with increasing t.
@@ -123,6 +145,27 @@ pub enum Sweep {
 }
 
 /// The phase φ(τ) of a chirp, rad.
+fn default_resolution() -> f64 {
+    0.01
+}
+
+/// The multiples k of `df` in [`f0`, `f1`] (a `Random` signal's components).
+fn random_components(f0: f64, f1: f64, df: f64) -> std::ops::RangeInclusive<u64> {
+    let lo = (f0 / df - 1e-9).ceil().max(1.0) as u64;
+    let hi = (f1 / df + 1e-9).floor() as u64;
+    lo..=hi
+}
+
+/// The phase of component `k` for `seed`: splitmix64 of the pair, uniform in [0, 2π).
+fn random_phase(seed: u64, k: u64) -> f64 {
+    let mut z = seed ^ k.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    std::f64::consts::TAU * ((z >> 11) as f64 / (1u64 << 53) as f64)
+}
+
 fn chirp_phase(f0: f64, f1: f64, t_total: f64, sweep: Sweep, tau: f64) -> f64 {
     use std::f64::consts::TAU;
     match sweep {
@@ -235,6 +278,26 @@ impl Signal {
                 };
                 amplitude * w * phase.sin()
             }
+            Signal::Random {
+                rms,
+                from_hz,
+                to_hz,
+                resolution_hz,
+                seed,
+                start_s,
+            } => {
+                let tau = t - start_s;
+                if tau < 0.0 {
+                    return 0.0;
+                }
+                let ks = random_components(*from_hz, *to_hz, *resolution_hz);
+                let n = ks.clone().count() as f64;
+                let w = std::f64::consts::TAU * resolution_hz * tau;
+                let sum: f64 = ks
+                    .map(|k| (w * k as f64 + random_phase(*seed, k)).sin())
+                    .sum();
+                rms * (2.0 / n).sqrt() * sum
+            }
             Signal::Table { points } => interpolate(points, t),
             Signal::Csv { points, .. } => interpolate(points, t),
             Signal::Road {
@@ -342,6 +405,37 @@ impl Signal {
                 finite("rate", *rate)?;
                 finite("start_s", *start_s)
             }
+            Signal::Random {
+                rms,
+                from_hz,
+                to_hz,
+                resolution_hz,
+                start_s,
+                ..
+            } => {
+                finite("start_s", *start_s)?;
+                if !(*rms >= 0.0 && rms.is_finite()) {
+                    return Err(Error::Input(format!("rms = {rms} must be ≥ 0")));
+                }
+                if !(*resolution_hz > 0.0 && resolution_hz.is_finite()) {
+                    return Err(Error::Input(format!(
+                        "resolution_hz = {resolution_hz} must be > 0"
+                    )));
+                }
+                if !(*from_hz > 0.0 && to_hz.is_finite() && to_hz >= from_hz) {
+                    return Err(Error::Input(format!(
+                        "from_hz = {from_hz}, to_hz = {to_hz}: need 0 < from_hz ≤ to_hz"
+                    )));
+                }
+                let n = random_components(*from_hz, *to_hz, *resolution_hz).count();
+                if n == 0 || n > 20_000 {
+                    return Err(Error::Input(format!(
+                        "from_hz = {from_hz} to to_hz = {to_hz} at resolution_hz = \
+                         {resolution_hz} holds {n} components (1 to 20000)"
+                    )));
+                }
+                Ok(())
+            }
             Signal::Chirp {
                 amplitude,
                 from_hz,
@@ -429,6 +523,63 @@ fn check_points(points: &[[f64; 2]]) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
+    /// Band-limited random noise against its definition: over one period (1/Δf = 20 s) its
+    /// r.m.s. is `rms` (to rounding), a DFT bin in its band holds the component amplitude
+    /// rms √(2/N) and bins outside the band nothing; deterministic for a seed, another seed
+    /// another signal; 0 before its start; bad parameters name themselves.
+    #[test]
+    fn random_noise_is_flat_in_its_band_and_nothing_outside() {
+        let s = Signal::Random {
+            rms: 2.0,
+            from_hz: 0.1,
+            to_hz: 2.0,
+            resolution_hz: 0.05,
+            seed: 7,
+            start_s: 1.0,
+        };
+        s.check().unwrap();
+        let (dt, n) = (1e-3, 20_000);
+        let x: Vec<f64> = (0..n).map(|i| s.value(1.0 + i as f64 * dt)).collect();
+        let rms = (x.iter().map(|v| v * v).sum::<f64>() / n as f64).sqrt();
+        assert!((rms / 2.0 - 1.0).abs() < 1e-9, "{rms}");
+        let bin = |f: f64| {
+            let (mut c, mut d) = (0.0, 0.0);
+            for (i, v) in x.iter().enumerate() {
+                let a = std::f64::consts::TAU * f * i as f64 * dt;
+                c += v * a.cos();
+                d += v * a.sin();
+            }
+            2.0 * (c * c + d * d).sqrt() / n as f64
+        };
+        let amp = 2.0 * (2.0 / 39.0f64).sqrt();
+        for f in [0.1, 1.0, 2.0] {
+            assert!((bin(f) / amp - 1.0).abs() < 1e-9, "{f}: {}", bin(f));
+        }
+        for f in [0.05, 2.05, 5.0] {
+            assert!(bin(f) < 1e-9 * amp, "{f}: {}", bin(f));
+        }
+        let other = Signal::Random {
+            rms: 2.0,
+            from_hz: 0.1,
+            to_hz: 2.0,
+            resolution_hz: 0.05,
+            seed: 8,
+            start_s: 1.0,
+        };
+        assert_eq!(s.value(3.3), s.clone().value(3.3));
+        assert!((s.value(3.3) - other.value(3.3)).abs() > 1e-6);
+        assert_eq!(s.value(0.5), 0.0);
+        let bad = Signal::Random {
+            rms: 1.0,
+            from_hz: 2.0,
+            to_hz: 1.0,
+            resolution_hz: 0.05,
+            seed: 0,
+            start_s: 0.0,
+        };
+        assert!(bad.check().unwrap_err().to_string().contains("from_hz = 2"));
+    }
+
     use super::*;
 
     /// A chirp's zero crossings over its sweep count 2 ∫ f dτ: (f₀ + f₁) T for the linear
