@@ -529,14 +529,15 @@ mod tests {
     /// another signal; 0 before its start; bad parameters name themselves.
     #[test]
     fn random_noise_is_flat_in_its_band_and_nothing_outside() {
-        let s = Signal::Random {
+        let random = |seed: u64, from_hz: f64, to_hz: f64| Signal::Random {
             rms: 2.0,
-            from_hz: 0.1,
-            to_hz: 2.0,
+            from_hz,
+            to_hz,
             resolution_hz: 0.05,
-            seed: 7,
+            seed,
             start_s: 1.0,
         };
+        let s = random(7, 0.1, 2.0);
         s.check().unwrap();
         let (dt, n) = (1e-3, 20_000);
         let x: Vec<f64> = (0..n).map(|i| s.value(1.0 + i as f64 * dt)).collect();
@@ -558,25 +559,11 @@ mod tests {
         for f in [0.05, 2.05, 5.0] {
             assert!(bin(f) < 1e-9 * amp, "{f}: {}", bin(f));
         }
-        let other = Signal::Random {
-            rms: 2.0,
-            from_hz: 0.1,
-            to_hz: 2.0,
-            resolution_hz: 0.05,
-            seed: 8,
-            start_s: 1.0,
-        };
+        let other = random(8, 0.1, 2.0);
         assert_eq!(s.value(3.3), s.clone().value(3.3));
         assert!((s.value(3.3) - other.value(3.3)).abs() > 1e-6);
         assert_eq!(s.value(0.5), 0.0);
-        let bad = Signal::Random {
-            rms: 1.0,
-            from_hz: 2.0,
-            to_hz: 1.0,
-            resolution_hz: 0.05,
-            seed: 0,
-            start_s: 0.0,
-        };
+        let bad = random(0, 2.0, 1.0);
         assert!(bad.check().unwrap_err().to_string().contains("from_hz = 2"));
     }
 
